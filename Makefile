@@ -45,7 +45,7 @@ deps:
 	apt-get update
 	DEBIAN_FRONTEND=noninteractive apt-get install -y build-essential pkg-config \
 	  libsuitesparse-dev libsundials-dev libyaml-dev libcmocka-dev gnuplot-nox \
-	  libfftw3-dev liblapack-dev liblapacke-dev
+	  libfftw3-dev liblapack-dev liblapacke-dev openmpi-bin libopenmpi-dev
 	$(MAKE) all
 
 # the CLI finds the plot scripts of this checkout (TTBI_PLOTS_DIR overrides at run time)

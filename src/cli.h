@@ -34,6 +34,13 @@ typedef struct {
 int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets, const char *dir,
                    const crosscheck_tolerances *tol, int (*make_dir)(const char *));
 
+/* SIGINT / SIGTERM: the handler records the signal, the run stops at the end of its step
+ * (cli_signals.c).  cli_signal_received() is the signal number, 0 if none; the exit code of an
+ * interrupted command is 128 + that number (130 for SIGINT, 143 for SIGTERM). */
+void cli_signals_install(void);
+int cli_signal_received(void);
+int cli_signal_exit_code(void);
+
 /* Exit code for a library status. */
 int cli_exit_code(ttbi_status st);
 void cli_print_error(const ttbi_error *err);
