@@ -23,16 +23,36 @@ extern "C" {
 #define TTBI_API
 #endif
 
-#define TTBI_VERSION "0.1.0"
+/* The version of this header; ttbi_version() is the library's, at run time.  Within one
+ * major version the ABI only grows (libttbi.so.MAJOR). */
+#define TTBI_VERSION_MAJOR 0
+#define TTBI_VERSION_MINOR 2
+#define TTBI_VERSION_PATCH 0
+#define TTBI_VERSION_STRING_(x) #x
+#define TTBI_VERSION_STRING(x) TTBI_VERSION_STRING_(x)
+#define TTBI_VERSION                                                  \
+    TTBI_VERSION_STRING(TTBI_VERSION_MAJOR) "." TTBI_VERSION_STRING(  \
+        TTBI_VERSION_MINOR) "." TTBI_VERSION_STRING(TTBI_VERSION_PATCH)
+
+/* "MAJOR.MINOR.PATCH" of the linked library (static storage).  Thread-safe. */
+TTBI_API const char *ttbi_version(void);
+
+/* ---- status and errors ---------------------------------------------------------------------- */
+
+/* Every status: X(enumerator, value, name).  0 ok, < 0 error; the name is ttbi_status_name's. */
+#define TTBI_STATUS_LIST(X)                                                                    \
+    X(TTBI_OK, 0, "ok")                                                                        \
+    X(TTBI_ERR_INPUT, -1, "invalid input")      /* the case, an override or an argument */    \
+    X(TTBI_ERR_NOMEM, -2, "out of memory")      /* an allocation failed */                     \
+    X(TTBI_ERR_SOLVER, -3, "linear solver failure") /* singular matrix */                      \
+    X(TTBI_ERR_DIVERGED, -4, "diverged")        /* the response became non-finite, unbounded */ \
+    X(TTBI_ERR_IO, -5, "output error")          /* a file could not be read or written */      \
+    X(TTBI_ERR_CANCELLED, -6, "cancelled")      /* the progress callback or observer said stop */
 
 typedef enum {
-    TTBI_OK = 0,
-    TTBI_ERR_INPUT = -1,    /* the case file or an override is invalid */
-    TTBI_ERR_NOMEM = -2,    /* an allocation failed */
-    TTBI_ERR_SOLVER = -3,   /* the linear solver failed (singular matrix) */
-    TTBI_ERR_DIVERGED = -4, /* the response became non-finite or unbounded */
-    TTBI_ERR_IO = -5,       /* an output file could not be written */
-    TTBI_ERR_CANCELLED = -6 /* the progress callback asked to stop */
+#define TTBI_STATUS_ENUMERATOR(name, value, text) name = value,
+    TTBI_STATUS_LIST(TTBI_STATUS_ENUMERATOR)
+#undef TTBI_STATUS_ENUMERATOR
 } ttbi_status;
 
 /* Where and why an operation failed.  line and column are 1-based; 0 when not applicable. */
@@ -43,19 +63,41 @@ typedef struct {
     long column;
 } ttbi_error;
 
-/* "FILE:LINE:COLUMN: message" (or just the message when there is no location), into buf. */
+/* "FILE:LINE:COLUMN: message" (or just the message when there is no location), into buf of
+ * size bytes (always NUL-terminated when size > 0; truncated if short).  Thread-safe. */
 TTBI_API void ttbi_error_format(const ttbi_error *err, char *buf, size_t size);
+/* The name of a status ("out of memory"; "unknown status" for a value not in the list), static
+ * storage.  Thread-safe. */
 TTBI_API const char *ttbi_status_name(ttbi_status status);
 
 /* ---- cases ---------------------------------------------------------------------------------- */
 
 typedef struct ttbi_case ttbi_case;
 
-/* Load and validate a YAML case.  overrides are "path.to.key=value" strings applied before
- * validation (sequence items by index: "train.consist.0.count=3"); n_overrides may be 0. */
+/* Load and validate a YAML case file (cases/README.md documents every key).
+ *   path         the file; a relative irregularity.file in it is taken from the file's directory
+ *   overrides    n_overrides "path.to.key=value" strings (at most 64) applied before validation,
+ *                sequence items by index ("train.consist.0.count=3"); may be NULL when n is 0;
+ *                not kept after the call
+ *   out          on success the new case, owned by the caller (ttbi_case_free); NULL on error
+ *   err          may be NULL; on error the message and the file, line and column of the fault
+ * Errors: TTBI_ERR_INPUT (invalid case or override, NULL path or out), TTBI_ERR_IO (the file
+ * cannot be opened), TTBI_ERR_NOMEM.  Thread-safe (no shared state). */
 TTBI_API ttbi_status ttbi_case_load(const char *path, const char *const *overrides,
                                     size_t n_overrides, ttbi_case **out, ttbi_error *err);
+
+/* The same from len bytes of YAML text in memory (UTF-8; need not be NUL-terminated; not kept
+ * after the call).  name_for_errors names the text in error locations ("NAME:LINE:COLUMN"); NULL
+ * means "<buffer>".  A relative irregularity.file is taken from
+ * name_for_errors' directory when it has one, else from the working directory.  Errors as
+ * ttbi_case_load (TTBI_ERR_INPUT also for a NULL yaml).  Thread-safe. */
+TTBI_API ttbi_status ttbi_case_load_buffer(const char *yaml, size_t len, const char *name_for_errors,
+                                           const char *const *overrides, size_t n_overrides,
+                                           ttbi_case **out, ttbi_error *err);
+
+/* Free a case (NULL is harmless).  Simulations created from it keep their own copy. */
 TTBI_API void ttbi_case_free(ttbi_case *c);
+/* The case's name (storage owned by c), NULL for a NULL case. */
 TTBI_API const char *ttbi_case_name(const ttbi_case *c);
 
 /* ---- simulations ---------------------------------------------------------------------------- */
@@ -86,20 +128,87 @@ typedef struct {
     long n_ida_steps, n_ida_residuals, n_ida_jacobians, n_ida_roots, n_ida_reinits;
 } ttbi_stats;
 
-/* Build the model of a case: mesh, matrices, sparsity pattern, symbolic analysis. */
+/*
+ * The life of a simulation.  ttbi_sim_create builds the model; the state then advances in fixed
+ * steps of solver.dt_s from the static equilibrium of the whole system with the train standing
+ * at its start (t = 0) to the case's end time, ttbi_sim_end_time_s.  Either
+ *   - ttbi_sim_run integrates the whole run in one call, or
+ *   - ttbi_sim_advance(sim, t_s) integrates from where the simulation stands to t_s, the host
+ *     driving the clock; repeated calls with increasing times give bit for bit the steps, probe
+ *     values and extremes of one ttbi_sim_run.
+ * ttbi_sim_run always starts over: after an earlier run or after ttbi_sim_advance it rebuilds
+ * the model and starts again from the static equilibrium at t = 0, so a second run gives the
+ * results of the first bit for bit.  ttbi_sim_advance continues from where the last call (run or
+ * advance) left the simulation: after a complete run it stands at the end time and has nothing
+ * left to do; after a cancellation it continues from the last completed step.  After any other
+ * failure (divergence, solver, memory) only ttbi_sim_run (which starts over) or ttbi_sim_free
+ * may follow.
+ *
+ * At every output step (every outputs.every steps, t = 0 and the last step included) the
+ * observer, if set, receives the probe values in probe order; a nonzero return stops the run or
+ * advance right there (no further step) with TTBI_ERR_CANCELLED.
+ *
+ * Thread safety: different simulations may be used at the same time from different threads
+ * (also when created from one case); one simulation must not be used by two threads at once.
+ * The observer and the progress callback run on the calling thread, inside the call.
+ * Every call that takes a ttbi_error *err (which may be NULL) also keeps its outcome in the
+ * handle: ttbi_sim_last_error.
+ */
+
+/* Build the model of a case: mesh, matrices, sparsity pattern, symbolic analysis.  c is copied
+ * (it may be freed afterwards); *out, owned by the caller (ttbi_sim_free), is NULL on error.
+ * Errors: TTBI_ERR_INPUT (a NULL argument, a case the model cannot be built from),
+ * TTBI_ERR_NOMEM, TTBI_ERR_SOLVER, TTBI_ERR_IO (an irregularity file cannot be read). */
 TTBI_API ttbi_status ttbi_sim_create(const ttbi_case *c, ttbi_sim **out, ttbi_error *err);
+/* Free a simulation and everything it holds (NULL is harmless). */
 TTBI_API void ttbi_sim_free(ttbi_sim *sim);
 
-/* Progress callback: fraction in [0, 1]; return nonzero to cancel the run. */
+/* Progress callback of ttbi_sim_run: fraction of the steps done, in [0, 1], about every 0.1 %;
+ * return nonzero to cancel the run. */
 typedef int (*ttbi_progress_fn)(void *user, double fraction);
 
-/* Run from static equilibrium to the end time; write DIR/history.csv and DIR/summary.yaml
- * (each written to a temporary name and renamed when complete).  dir must exist.
- * overrides_used are recorded in the summary (may be NULL when n is 0). */
+/* Observer: at every output step, the time t_s (s) and the n_values probe values (in probe order,
+ * each in ttbi_sim_probe_unit; the array is valid during the call only).  user is the pointer
+ * given to ttbi_sim_set_observer.  Return 0 to go on, nonzero to stop with TTBI_ERR_CANCELLED.
+ * It must not call functions on the same simulation. */
+typedef int (*ttbi_observer_fn)(void *user, double t_s, const double *values, size_t n_values);
+
+/* Set (or with fn NULL remove) the observer of sim; it stays until replaced.
+ * Errors: TTBI_ERR_INPUT for a NULL sim. */
+TTBI_API ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, void *user);
+
+/* The whole run, starting over from the static equilibrium at t = 0 (see above) to the end time.
+ *   dir             an existing directory for DIR/history.csv (t_s and one column per probe) and
+ *                   DIR/summary.yaml, each written under a temporary name and renamed when
+ *                   complete, and the irregularity files (ttbi_irregularity_write); NULL: no
+ *                   files, the results only through the observer and the probe results
+ *   overrides_used  n_overrides strings recorded in the summary (may be NULL when n is 0)
+ *   progress, user  optional progress callback (NULL for none) and its argument
+ * Errors: TTBI_ERR_INPUT (NULL sim), TTBI_ERR_DIVERGED, TTBI_ERR_SOLVER, TTBI_ERR_NOMEM,
+ * TTBI_ERR_IO, TTBI_ERR_CANCELLED (no files are left behind after a failure). */
 TTBI_API ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
                                   size_t n_overrides, ttbi_progress_fn progress, void *user,
                                   ttbi_error *err);
 
+/* Integrate from where sim stands to the last step at or before t_s (s; beyond the end time: to
+ * the end).  The first call solves the static equilibrium first and observes t = 0; a t_s not
+ * ahead of the simulation does nothing.  Writes no files.  Newmark only (solver.integrator:
+ * newmark, the default).  Errors: TTBI_ERR_INPUT (NULL sim, t_s negative or NaN, the IDA
+ * integrator, a simulation that failed), TTBI_ERR_DIVERGED, TTBI_ERR_SOLVER, TTBI_ERR_NOMEM,
+ * TTBI_ERR_CANCELLED (by the observer; the step before stays, a later call continues). */
+TTBI_API ttbi_status ttbi_sim_advance(ttbi_sim *sim, double t_s, ttbi_error *err);
+
+/* The time of the last step done (s): 0 before the first step; after a complete run the last
+ * step's, at the end time or less than one step past it. */
+TTBI_API double ttbi_sim_time_s(const ttbi_sim *sim);
+/* The end time of the case's run (s): solver.t_end_s, or the last wheel past the bridge. */
+TTBI_API double ttbi_sim_end_time_s(const ttbi_sim *sim);
+
+/* The outcome of the last call on sim that takes a ttbi_error: an empty message after a
+ * success.  Owned by sim, valid until its next call; never NULL for a non-NULL sim. */
+TTBI_API const ttbi_error *ttbi_sim_last_error(const ttbi_sim *sim);
+
+/* The model size and the solver counters so far into *out (the integrator string is static). */
 TTBI_API void ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out);
 
 /* Per-probe extremes of a finished run. */
@@ -109,7 +218,19 @@ typedef struct {
     double max, min, abs_max, t_abs_max_s;
 } ttbi_probe_result;
 
+/* The number of probes (outputs.probes of the case), their names (as in the case, without unit)
+ * and units ("m", "m/s", "m/s^2", "N", "rad"); NULL for i >= the count.  Strings owned by sim. */
 TTBI_API size_t ttbi_sim_probe_count(const ttbi_sim *sim);
+TTBI_API const char *ttbi_sim_probe_name(const ttbi_sim *sim, size_t i);
+TTBI_API const char *ttbi_sim_probe_unit(const ttbi_sim *sim, size_t i);
+
+/* The probe values of the last output step (the last ones given to the observer) into values,
+ * n of them (n at most ttbi_sim_probe_count).  Errors: TTBI_ERR_INPUT for a NULL argument, n
+ * above the count, or no output step yet. */
+TTBI_API ttbi_status ttbi_sim_probe_values(const ttbi_sim *sim, double *values, size_t n);
+
+/* Extremes of probe i over the output steps so far (the whole run after ttbi_sim_run);
+ * TTBI_ERR_INPUT for i >= the count. */
 TTBI_API ttbi_status ttbi_sim_probe_result(const ttbi_sim *sim, size_t i, ttbi_probe_result *out);
 
 /* A reference value of the case (its `reference:` list) beside this run's absolute maximum. */
@@ -120,6 +241,7 @@ typedef struct {
 } ttbi_reference_result;
 
 TTBI_API size_t ttbi_sim_reference_count(const ttbi_sim *sim);
+/* Reference i (i < ttbi_sim_reference_count); strings owned by sim.  TTBI_ERR_INPUT beyond. */
 TTBI_API ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i,
                                                ttbi_reference_result *out);
 
@@ -127,7 +249,8 @@ TTBI_API ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i,
 
 /* Write the irregularity of the case's run to dir/irregularity.csv (x_m, r_m; r positive down,
  * a dip) and, for a PSD sample, dir/irregularity_psd.csv (Omega_rad_m, the sample's Welch
- * estimate and the analytic one-sided spectrum in m²/(rad/m), in_band).  dir must exist. */
+ * estimate and the analytic one-sided spectrum in m²/(rad/m), in_band).  dir must exist.
+ * Errors: TTBI_ERR_IO, TTBI_ERR_NOMEM, and those of ttbi_sim_create.  Thread-safe. */
 TTBI_API ttbi_status ttbi_irregularity_write(const ttbi_case *c, const char *dir, ttbi_error *err);
 
 /* ---- bridge modes --------------------------------------------------------------------------- */
@@ -136,7 +259,9 @@ TTBI_API ttbi_status ttbi_irregularity_write(const ttbi_case *c, const char *dir
  * Writes min(n, available) values to freq_Hz (and, if vertical is not NULL, 1 for a mode whose
  * kinetic energy is mostly vertical) and returns the count in *n_out.  If dir is not NULL, writes
  * dir/mode_shapes.csv: x_m along the girder and the vertical displacement of each mode
- * (mass-normalised, m·kg^-1/2). */
+ * (mass-normalised, m·kg^-1/2).  freq_Hz has n elements, vertical (if not NULL) n.
+ * Errors: TTBI_ERR_INPUT, TTBI_ERR_NOMEM, TTBI_ERR_SOLVER (the eigensolver failed), TTBI_ERR_IO.
+ * Thread-safe. */
 TTBI_API ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *freq_Hz, int *vertical,
                                        size_t *n_out, const char *dir, ttbi_error *err);
 

@@ -497,6 +497,8 @@ static const field_spec *find_field_any_kind(const map_spec *spec, const char *k
 typedef struct {
     yaml_tree tree;
     const char *file;   /* the case file, for error locations */
+    const char *text;   /* the case's text in memory (ttbi_case_load_buffer), NULL: read file */
+    size_t text_length;
     ttbi_error *err;
     locale_t c_numeric; /* for strtod */
 } loader;
@@ -1490,7 +1492,9 @@ static ttbi_status apply_override(loader *ld, const char *text)
 
 static ttbi_status load(loader *ld, const char *const *overrides, size_t n_overrides, ttbi_case *c)
 {
-    TRY(yaml_tree_load(&ld->tree, ld->file, ld->err));
+    if (ld->text != NULL) TRY(yaml_tree_load_buffer(&ld->tree, ld->text, ld->text_length, ld->file,
+                                                    ld->err));
+    else TRY(yaml_tree_load(&ld->tree, ld->file, ld->err));
     TRY(check_root(ld));
     for (size_t i = 0; i < n_overrides; i++) {
         if (overrides[i] == NULL) {
@@ -1505,13 +1509,15 @@ static ttbi_status load(loader *ld, const char *const *overrides, size_t n_overr
     return TTBI_OK;
 }
 
-/* The arguments a caller controls beyond the file: non-NULL pointers, limits. */
-static ttbi_status check_arguments(const char *path, const char *const *overrides,
-                                   size_t n_overrides, ttbi_case **out, ttbi_error *err)
+/* The arguments a caller controls beyond the case: non-NULL pointers, limits.  source is the
+ * path or the text (ttbi_case_load_buffer), what names it for the message ("f: path"). */
+static ttbi_status check_arguments(const char *what, const char *source, const char *name,
+                                   const char *const *overrides, size_t n_overrides,
+                                   ttbi_case **out, ttbi_error *err)
 {
-    if (path == NULL || out == NULL || (overrides == NULL && n_overrides > 0)) {
-        error_set(err, NULL, 0, 0, "ttbi_case_load: path, out (and overrides when n_overrides > 0) "
-                  "must not be NULL");
+    if (source == NULL || out == NULL || (overrides == NULL && n_overrides > 0)) {
+        error_set(err, NULL, 0, 0, "%s, out (and overrides when n_overrides > 0) must not be NULL",
+                  what);
         return TTBI_ERR_INPUT;
     }
     if (n_overrides > CASE_MAX_OVERRIDES) {
@@ -1519,10 +1525,33 @@ static ttbi_status check_arguments(const char *path, const char *const *override
                   CASE_MAX_OVERRIDES);
         return TTBI_ERR_INPUT;
     }
-    if (strlen(path) >= CASE_PATH_MAX) {
+    if (strlen(name) >= CASE_PATH_MAX) {
         error_set(err, NULL, 0, 0, "the case path is longer than %d characters", CASE_PATH_MAX - 1);
         return TTBI_ERR_INPUT;
     }
+    return TTBI_OK;
+}
+
+/* Load the case of ld (a file, or text in memory) into a new ttbi_case. */
+static ttbi_status load_new_case(loader *ld, const char *const *overrides, size_t n_overrides,
+                                 ttbi_case **out)
+{
+    ttbi_case *c = calloc(1, sizeof *c);
+    ld->c_numeric = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    if (c == NULL || ld->c_numeric == (locale_t)0) {
+        free(c);
+        if (ld->c_numeric != (locale_t)0) freelocale(ld->c_numeric);
+        error_set(ld->err, ld->file, 0, 0, "out of memory loading the case");
+        return TTBI_ERR_NOMEM;
+    }
+    ttbi_status status = load(ld, overrides, n_overrides, c);
+    yaml_tree_free(&ld->tree);
+    freelocale(ld->c_numeric);
+    if (status != TTBI_OK) {
+        free(c);
+        return status;
+    }
+    *out = c;
     return TTBI_OK;
 }
 
@@ -1531,25 +1560,22 @@ ttbi_status ttbi_case_load(const char *path, const char *const *overrides, size_
 {
     error_clear(err);
     if (out != NULL) *out = NULL;
-    TRY(check_arguments(path, overrides, n_overrides, out, err));
-    ttbi_case *c = calloc(1, sizeof *c);
+    TRY(check_arguments("ttbi_case_load: path", path, path != NULL ? path : "", overrides, n_overrides,
+                        out, err));
     loader ld = {.file = path, .err = err};
-    ld.c_numeric = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
-    if (c == NULL || ld.c_numeric == (locale_t)0) {
-        free(c);
-        if (ld.c_numeric != (locale_t)0) freelocale(ld.c_numeric);
-        error_set(err, path, 0, 0, "out of memory loading the case");
-        return TTBI_ERR_NOMEM;
-    }
-    ttbi_status status = load(&ld, overrides, n_overrides, c);
-    yaml_tree_free(&ld.tree);
-    freelocale(ld.c_numeric);
-    if (status != TTBI_OK) {
-        free(c);
-        return status;
-    }
-    *out = c;
-    return TTBI_OK;
+    return load_new_case(&ld, overrides, n_overrides, out);
+}
+
+ttbi_status ttbi_case_load_buffer(const char *yaml, size_t len, const char *name_for_errors,
+                                  const char *const *overrides, size_t n_overrides,
+                                  ttbi_case **out, ttbi_error *err)
+{
+    error_clear(err);
+    if (out != NULL) *out = NULL;
+    const char *name = name_for_errors != NULL ? name_for_errors : "<buffer>";
+    TRY(check_arguments("ttbi_case_load_buffer: yaml", yaml, name, overrides, n_overrides, out, err));
+    loader ld = {.file = name, .text = yaml, .text_length = len, .err = err};
+    return load_new_case(&ld, overrides, n_overrides, out);
 }
 
 void ttbi_case_free(ttbi_case *c)

@@ -1,5 +1,6 @@
 /*
- * error.c — error messages with a location, and status names (ttbi.h).
+ * error.c — error messages with a location, status names (from ttbi.h's one list) and the
+ * library's version.
  */
 #include "error.h"
 
@@ -48,13 +49,15 @@ void ttbi_error_format(const ttbi_error *err, char *buf, size_t size)
 const char *ttbi_status_name(ttbi_status status)
 {
     switch (status) {
-    case TTBI_OK: return "ok";
-    case TTBI_ERR_INPUT: return "invalid input";
-    case TTBI_ERR_NOMEM: return "out of memory";
-    case TTBI_ERR_SOLVER: return "linear solver failure";
-    case TTBI_ERR_DIVERGED: return "diverged";
-    case TTBI_ERR_IO: return "output error";
-    case TTBI_ERR_CANCELLED: return "cancelled";
+#define STATUS_NAME(name, value, text) \
+    case name: return text;
+        TTBI_STATUS_LIST(STATUS_NAME)
+#undef STATUS_NAME
     }
     return "unknown status";
+}
+
+const char *ttbi_version(void)
+{
+    return TTBI_VERSION;
 }

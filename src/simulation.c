@@ -2,7 +2,9 @@
  * simulation.c — a run of the coupled system: static equilibrium with the train standing at its
  * start, then the hand-coded Newmark-β loop (paper §3.4, Fig. 3; model-notes.md "Integration"),
  * each step refilling the values, refactoring with KLU on the kept analysis, and re-solving while
- * any wheel changes its contact state (model-notes.md "Wheel–rail contact").
+ * any wheel changes its contact state (model-notes.md "Wheel–rail contact").  The steps run in
+ * one call (ttbi_sim_run) or in slices the host asks for (ttbi_sim_advance); every output step
+ * goes to the history file, if any, and to the observer.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -27,8 +29,14 @@ struct ttbi_sim {
     newmark nm;
     double *x, *v, *a, *x_new, *Mu; /* Mu: M u + C w of the Newmark history */
     probe probes[CASE_MAX_PROBES];
-    double values[CASE_MAX_PROBES];
+    double values[CASE_MAX_PROBES]; /* the probes at the last output step */
     ttbi_stats stats;
+    ttbi_observer_fn observer;
+    void *observer_user;
+    long k_done;      /* steps done; -1 before the static equilibrium */
+    int sampled;      /* values holds an output step */
+    int failed;       /* a call failed other than by cancellation: only a run (starting over) */
+    ttbi_error error; /* the outcome of the last call (ttbi_sim_last_error) */
 };
 
 static double now_s(void)
@@ -54,9 +62,27 @@ static void model_stats(ttbi_sim *sim)
     st->n_steps_planned = s->n_steps;
 }
 
+/* Counters and probes as before the first step. */
+static void reset_results(ttbi_sim *sim)
+{
+    const ttbi_case *c = &sim->c;
+    memset(&sim->stats, 0, sizeof sim->stats);
+    probes_init(sim->probes, &c->outputs, &sim->sys, c->solver.dt_s * c->outputs.every);
+    model_stats(sim);
+    sim->stats.min_rcond = INFINITY;
+    sim->stats.integrator = c->solver.integrator == INTEGRATOR_IDA ? "ida" : "newmark";
+    sim->k_done = -1;
+    sim->sampled = 0;
+    sim->failed = 0;
+}
+
 ttbi_status ttbi_sim_create(const ttbi_case *c, ttbi_sim **out, ttbi_error *err)
 {
     error_clear(err);
+    if (c == NULL || out == NULL) {
+        error_set(err, NULL, 0, 0, "ttbi_sim_create: c and out must not be NULL");
+        return TTBI_ERR_INPUT;
+    }
     *out = NULL;
     ttbi_sim *sim = calloc(1, sizeof *sim);
     if (sim == NULL) {
@@ -78,10 +104,7 @@ ttbi_status ttbi_sim_create(const ttbi_case *c, ttbi_sim **out, ttbi_error *err)
             return TTBI_ERR_NOMEM;
         }
     newmark_init(&sim->nm, c->solver.dt_s, c->solver.beta, c->solver.gamma);
-    probes_init(sim->probes, &sim->c.outputs, &sim->sys, c->solver.dt_s * c->outputs.every);
-    model_stats(sim);
-    sim->stats.min_rcond = INFINITY;
-    sim->stats.integrator = c->solver.integrator == INTEGRATOR_IDA ? "ida" : "newmark";
+    reset_results(sim);
     *out = sim;
     return TTBI_OK;
 }
@@ -188,14 +211,21 @@ ttbi_status sim_newmark_step(ttbi_sim *sim, double t1_s, ttbi_error *err)
     return TTBI_OK;
 }
 
-static void sample_probes(ttbi_sim *sim, double t_s, FILE *history)
+/* An output step: the probes on state (x, v, a) at t_s, to the history (if any) and the observer
+ * (TTBI_ERR_CANCELLED if it says stop). */
+static ttbi_status sample_probes(ttbi_sim *sim, double t_s, const double *x, const double *v,
+                                 const double *a, FILE *history, ttbi_error *err)
 {
     double t0 = now_s();
     int n = sim->c.outputs.n_probes;
-    for (int i = 0; i < n; i++)
-        sim->values[i] = probe_sample(&sim->probes[i], &sim->sys, sim->x, sim->v, sim->a, t_s);
-    history_write_row(history, t_s, sim->values, n);
+    for (int i = 0; i < n; i++) sim->values[i] = probe_sample(&sim->probes[i], &sim->sys, x, v, a, t_s);
+    sim->sampled = 1;
+    if (history != NULL) history_write_row(history, t_s, sim->values, n);
     sim->stats.time_output_s += now_s() - t0;
+    if (sim->observer == NULL || sim->observer(sim->observer_user, t_s, sim->values, (size_t)n) == 0)
+        return TTBI_OK;
+    error_set(err, NULL, 0, 0, "cancelled by the observer at t = %.6f s", t_s);
+    return TTBI_ERR_CANCELLED;
 }
 
 static void solver_stats(ttbi_sim *sim)
@@ -225,13 +255,9 @@ static int ida_output(void *user, double t_s, const double *x, const double *v, 
     ida_output_context *o = user;
     ttbi_sim *sim = o->sim;
     coupled_system *s = &sim->sys;
-    double t0 = now_s();
     system_move_wheels(s, t_s);
     system_evaluate_contacts(s, x);
-    int n = sim->c.outputs.n_probes;
-    for (int i = 0; i < n; i++) sim->values[i] = probe_sample(&sim->probes[i], s, x, v, a, t_s);
-    history_write_row(o->history, t_s, sim->values, n);
-    sim->stats.time_output_s += now_s() - t0;
+    if (sample_probes(sim, t_s, x, v, a, o->history, NULL) != TTBI_OK) return 1;
     count_contact_losses(sim);
     o->n_outputs++;
     double fraction = sim->sys.t_end_s > 0 ? t_s / sim->sys.t_end_s : 1.0;
@@ -264,23 +290,34 @@ static ttbi_status integrate_ida(ttbi_sim *sim, FILE *history, ttbi_progress_fn 
     ts->n_ida_roots = is.n_roots_found;
     ts->n_ida_reinits = is.n_reinits;
     ts->n_steps_done = st == TTBI_OK ? sim->sys.n_steps : 0;
+    sim->k_done = ts->n_steps_done;
     return st;
 }
 
-static ttbi_status integrate(ttbi_sim *sim, FILE *history, ttbi_progress_fn progress, void *user,
-                             ttbi_error *err)
+/* The static equilibrium and its output step, t = 0. */
+static ttbi_status begin(ttbi_sim *sim, FILE *history, ttbi_error *err)
 {
-    if (sim->c.solver.integrator == INTEGRATOR_IDA) return integrate_ida(sim, history, progress, user, err);
     ttbi_status st = sim_static_equilibrium(sim, err);
     if (st != TTBI_OK) return st;
-    sample_probes(sim, 0.0, history);
+    sim->k_done = 0;
+    return sample_probes(sim, 0.0, sim->x, sim->v, sim->a, history, err);
+}
+
+/* Newmark steps from the one after the last done to k_end, sampling the output steps (every
+ * outputs.every and the last of the run). */
+static ttbi_status integrate_to(ttbi_sim *sim, long k_end, FILE *history,
+                                ttbi_progress_fn progress, void *user, ttbi_error *err)
+{
     const long n_steps = sim->sys.n_steps;
     const long report_every = n_steps > 1000 ? n_steps / 1000 : 1;
-    for (long k = 1; k <= n_steps; k++) {
+    for (long k = sim->k_done + 1; k <= k_end; k++) {
         double t1 = (double)k * sim->c.solver.dt_s;
-        if ((st = sim_newmark_step(sim, t1, err)) != TTBI_OK) return st;
-        sim->stats.n_steps_done = k;
-        if (k % sim->c.outputs.every == 0 || k == n_steps) sample_probes(sim, t1, history);
+        ttbi_status st = sim_newmark_step(sim, t1, err);
+        if (st != TTBI_OK) return st;
+        sim->k_done = sim->stats.n_steps_done = k;
+        if ((k % sim->c.outputs.every == 0 || k == n_steps) &&
+            (st = sample_probes(sim, t1, sim->x, sim->v, sim->a, history, err)) != TTBI_OK)
+            return st;
         if (progress && (k % report_every == 0 || k == n_steps) &&
             progress(user, (double)k / (double)n_steps)) {
             error_set(err, NULL, 0, 0, "cancelled at t = %.6f s", t1);
@@ -290,16 +327,54 @@ static ttbi_status integrate(ttbi_sim *sim, FILE *history, ttbi_progress_fn prog
     return TTBI_OK;
 }
 
-ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
-                         size_t n_overrides, ttbi_progress_fn progress, void *user,
-                         ttbi_error *err)
+static ttbi_status integrate(ttbi_sim *sim, FILE *history, ttbi_progress_fn progress, void *user,
+                             ttbi_error *err)
+{
+    if (sim->c.solver.integrator == INTEGRATOR_IDA) return integrate_ida(sim, history, progress, user, err);
+    ttbi_status st = begin(sim, history, err);
+    if (st != TTBI_OK) return st;
+    return integrate_to(sim, sim->sys.n_steps, history, progress, user, err);
+}
+
+/* Back to the state ttbi_sim_create left, unless nothing has happened since: the model is
+ * rebuilt, so that a run after any other gives its results bit for bit. */
+static ttbi_status start_over(ttbi_sim *sim, ttbi_error *err)
+{
+    if (sim->k_done < 0 && !sim->failed) return TTBI_OK;
+    system_free(&sim->sys);
+    sim->failed = 1; /* until the model stands again */
+    ttbi_status st = system_build(&sim->c, &sim->sys, err);
+    if (st == TTBI_OK) reset_results(sim);
+    return st;
+}
+
+/* The outcome of a call on sim: kept in the handle, given to the caller (if err is not NULL);
+ * any failure but a cancellation or a refused argument leaves only a run to start over. */
+static ttbi_status keep_outcome(ttbi_sim *sim, ttbi_status st, ttbi_error *err)
+{
+    if (st != TTBI_OK && st != TTBI_ERR_CANCELLED && st != TTBI_ERR_INPUT) sim->failed = 1;
+    if (err != NULL) *err = sim->error;
+    return st;
+}
+
+static ttbi_status null_sim(const char *function, ttbi_error *err)
 {
     error_clear(err);
+    error_set(err, NULL, 0, 0, "%s: sim must not be NULL", function);
+    return TTBI_ERR_INPUT;
+}
+
+static ttbi_status run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
+                       size_t n_overrides, ttbi_progress_fn progress, void *user, ttbi_error *err)
+{
     double t_start = now_s();
-    output_file history;
-    ttbi_status st = output_open(&history, dir, "history.csv", err);
+    ttbi_status st = start_over(sim, err);
     if (st != TTBI_OK) return st;
-    history_write_header(history.file, sim->probes, sim->c.outputs.n_probes);
+    output_file history = {.file = NULL};
+    if (dir != NULL) {
+        if ((st = output_open(&history, dir, "history.csv", err)) != TTBI_OK) return st;
+        history_write_header(history.file, sim->probes, sim->c.outputs.n_probes);
+    }
     st = integrate(sim, history.file, progress, user, err);
     solver_stats(sim);
     sim->stats.wall_time_s = now_s() - t_start;
@@ -307,6 +382,7 @@ ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *over
         output_discard(&history);
         return st;
     }
+    if (dir == NULL) return TTBI_OK;
     if ((st = output_commit(&history, err)) != TTBI_OK) return st;
     if ((st = irregularity_write_files(&sim->sys, dir, err)) != TTBI_OK) return st;
     summary_content sc = {.case_name = sim->c.name, .overrides = overrides_used,
@@ -318,6 +394,79 @@ ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *over
     return summary_write(dir, &sc, err);
 }
 
+ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
+                         size_t n_overrides, ttbi_progress_fn progress, void *user,
+                         ttbi_error *err)
+{
+    if (sim == NULL) return null_sim("ttbi_sim_run", err);
+    error_clear(&sim->error);
+    ttbi_status st = run(sim, dir, overrides_used, n_overrides, progress, user, &sim->error);
+    return keep_outcome(sim, st, err);
+}
+
+/* The last step at or before t_s, at most the last step of the run. */
+static long step_at(const ttbi_sim *sim, double t_s)
+{
+    const long n_steps = sim->sys.n_steps;
+    double k = floor(t_s / sim->c.solver.dt_s + 1e-9);
+    return t_s >= sim->sys.t_end_s || k >= (double)n_steps ? n_steps : (long)k;
+}
+
+static ttbi_status advance(ttbi_sim *sim, double t_s, ttbi_error *err)
+{
+    if (!(t_s >= 0.0)) {
+        error_set(err, NULL, 0, 0, "ttbi_sim_advance: t_s = %g; expected a time >= 0 s", t_s);
+        return TTBI_ERR_INPUT;
+    }
+    if (sim->c.solver.integrator == INTEGRATOR_IDA) {
+        error_set(err, NULL, 0, 0, "ttbi_sim_advance integrates by Newmark only; the case sets "
+                  "solver.integrator: ida (ttbi_sim_run runs it)");
+        return TTBI_ERR_INPUT;
+    }
+    if (sim->failed) {
+        error_set(err, NULL, 0, 0, "ttbi_sim_advance: the simulation failed earlier; only "
+                  "ttbi_sim_run (which starts over) or ttbi_sim_free may follow");
+        return TTBI_ERR_INPUT;
+    }
+    ttbi_status st = sim->k_done < 0 ? begin(sim, NULL, err) : TTBI_OK;
+    if (st != TTBI_OK) return st;
+    return integrate_to(sim, step_at(sim, t_s), NULL, NULL, NULL, err);
+}
+
+ttbi_status ttbi_sim_advance(ttbi_sim *sim, double t_s, ttbi_error *err)
+{
+    if (sim == NULL) return null_sim("ttbi_sim_advance", err);
+    error_clear(&sim->error);
+    double t_start = now_s();
+    ttbi_status st = advance(sim, t_s, &sim->error);
+    solver_stats(sim);
+    sim->stats.wall_time_s += now_s() - t_start;
+    return keep_outcome(sim, st, err);
+}
+
+ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, void *user)
+{
+    if (sim == NULL) return TTBI_ERR_INPUT;
+    sim->observer = fn;
+    sim->observer_user = user;
+    return TTBI_OK;
+}
+
+double ttbi_sim_time_s(const ttbi_sim *sim)
+{
+    return sim->k_done > 0 ? (double)sim->k_done * sim->c.solver.dt_s : 0.0;
+}
+
+double ttbi_sim_end_time_s(const ttbi_sim *sim)
+{
+    return sim->sys.t_end_s;
+}
+
+const ttbi_error *ttbi_sim_last_error(const ttbi_sim *sim)
+{
+    return sim != NULL ? &sim->error : NULL;
+}
+
 void ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out)
 {
     *out = sim->stats;
@@ -326,6 +475,25 @@ void ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out)
 size_t ttbi_sim_probe_count(const ttbi_sim *sim)
 {
     return (size_t)sim->c.outputs.n_probes;
+}
+
+const char *ttbi_sim_probe_name(const ttbi_sim *sim, size_t i)
+{
+    return i < (size_t)sim->c.outputs.n_probes ? sim->probes[i].spec->name : NULL;
+}
+
+const char *ttbi_sim_probe_unit(const ttbi_sim *sim, size_t i)
+{
+    return i < (size_t)sim->c.outputs.n_probes ? sim->probes[i].unit : NULL;
+}
+
+ttbi_status ttbi_sim_probe_values(const ttbi_sim *sim, double *values, size_t n)
+{
+    if (sim == NULL || (values == NULL && n > 0) || n > (size_t)sim->c.outputs.n_probes ||
+        !sim->sampled)
+        return TTBI_ERR_INPUT;
+    memcpy(values, sim->values, n * sizeof *values);
+    return TTBI_OK;
 }
 
 ttbi_status ttbi_sim_probe_result(const ttbi_sim *sim, size_t i, ttbi_probe_result *out)

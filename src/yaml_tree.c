@@ -85,6 +85,21 @@ ttbi_status yaml_tree_load(yaml_tree *t, const char *path, ttbi_error *err)
     return status;
 }
 
+ttbi_status yaml_tree_load_buffer(yaml_tree *t, const char *text, size_t length, const char *name,
+                                  ttbi_error *err)
+{
+    memset(t, 0, sizeof *t);
+    yaml_parser_t parser;
+    if (!yaml_parser_initialize(&parser)) {
+        error_set(err, name, 0, 0, "out of memory reading the case text");
+        return TTBI_ERR_NOMEM;
+    }
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text, length);
+    ttbi_status status = load_single_document(t, &parser, name, err);
+    yaml_parser_delete(&parser);
+    return status;
+}
+
 void yaml_tree_free(yaml_tree *t)
 {
     if (t == NULL || !t->loaded) return;

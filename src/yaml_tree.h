@@ -31,6 +31,9 @@ typedef struct {
 /* Parse the file at path (one YAML document).  TTBI_ERR_IO if it cannot be opened,
  * TTBI_ERR_INPUT for a syntax error (1-based line and column), TTBI_ERR_NOMEM. */
 ttbi_status yaml_tree_load(yaml_tree *t, const char *path, ttbi_error *err);
+/* The same from length bytes of text in memory (not kept); name is the file of error locations. */
+ttbi_status yaml_tree_load_buffer(yaml_tree *t, const char *text, size_t length, const char *name,
+                                  ttbi_error *err);
 /* Free the document (harmless on a tree that failed to load or was zeroed). */
 void yaml_tree_free(yaml_tree *t);
 
