@@ -1,19 +1,12 @@
 /*
- * fftw_planner.c — fftw_make_planner_thread_safe() exactly once per process (fftw_planner.h).
+ * fftw_planner.c — FFTW's planner made safe for several threads (fftw_planner.h).  No state of
+ * our own: FFTW's call is idempotent and runs from constructors, before any thread can plan.
  */
 #include "fftw_planner.h"
 
 #include <fftw3.h>
-#include <pthread.h>
-
-static pthread_once_t planner_once = PTHREAD_ONCE_INIT;
-
-static void make_safe(void)
-{
-    fftw_make_planner_thread_safe();
-}
 
 void fftw_planner_make_thread_safe(void)
 {
-    pthread_once(&planner_once, make_safe);
+    fftw_make_planner_thread_safe();
 }

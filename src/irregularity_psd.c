@@ -44,6 +44,8 @@
 #include "fftw_planner.h"
 #include "irregularity_spectrum.h"
 
+FFTW_PLANNER_THREAD_SAFE(psd_planner_thread_safe)
+
 #ifndef M_PI /* POSIX/XSI, not C11: -std=c11 -D_POSIX_C_SOURCE=200809L hides it */
 #define M_PI 3.14159265358979323846
 #endif
@@ -167,7 +169,6 @@ ttbi_status irregularity_psd_sample(const case_irregularity *spec, double x_begi
     double *out = fftw_alloc_real((size_t)g.N);
     double *r_m = malloc((size_t)g.n * sizeof *r_m);
     fftw_plan plan = NULL;
-    fftw_planner_make_thread_safe();
     if (X == NULL || out == NULL || r_m == NULL ||
         (plan = fftw_plan_dft_c2r_1d((int)g.N, X, out, FFTW_ESTIMATE)) == NULL) {
         error_set(err, NULL, 0, 0, "out of memory for the irregularity sample (%ld-point FFT)",

@@ -26,6 +26,8 @@
 #include "error.h"
 #include "fftw_planner.h"
 
+FFTW_PLANNER_THREAD_SAFE(spectrum_planner_thread_safe)
+
 #ifndef M_PI /* POSIX/XSI, not C11: -std=c11 -D_POSIX_C_SOURCE=200809L hides it */
 #define M_PI 3.14159265358979323846
 #endif
@@ -108,7 +110,6 @@ ttbi_status irregularity_spectrum_estimate(const double *r_m, long n, double dx_
     fftw_complex *X = fftw_alloc_complex((size_t)(M / 2 + 1));
     fftw_plan plan = NULL;
     ttbi_status status = TTBI_OK;
-    fftw_planner_make_thread_safe();
     if (w == NULL || seg == NULL || X == NULL ||
         (plan = fftw_plan_dft_r2c_1d((int)M, seg, X, FFTW_ESTIMATE)) == NULL) {
         error_set(err, NULL, 0, 0, "out of memory for the PSD estimate (%ld-point FFT)", M);
