@@ -1,20 +1,28 @@
 /*
  * main.c — `ttbi run | check | modes`, --help, --version.  Parses the command line, loads the
  * case (with --set overrides) before touching any output directory, and maps library statuses to
- * exit codes (cli.h).
+ * exit codes (cli.h).  A case named without a directory that is not in the working directory is
+ * looked for among the shipped cases (TTBI_CASES_DIR: the checkout's cases/, or the installed
+ * ones).
  */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
+
+#ifndef TTBI_CASES_DIR
+#define TTBI_CASES_DIR "cases"
+#endif
 
 enum { MAX_SETS = 64 };
 
 typedef struct {
     const char *command, *case_path, *out_dir;
+    char shipped_case[1024]; /* TTBI_CASES_DIR/NAME when the case is a shipped one */
     const char *sets[MAX_SETS];
     size_t n_sets;
     long n_modes;
@@ -47,7 +55,17 @@ static void usage(FILE *f)
             "  plot    render the gnuplot scripts of plots/ to PNG files in DIR (a run's output)\n"
             "\n"
             "exit status: 0 success, 1 the run failed, 2 bad input or usage\n"
-            "case format: cases/README.md\n");
+            "case format: cases/README.md; a CASE.yaml named without a directory and not in\n"
+            "the working directory is taken from the shipped cases in " TTBI_CASES_DIR "\n");
+}
+
+/* A bare file name that is not here but is one of the shipped cases stands for that case. */
+static void find_shipped_case(cli_args *a)
+{
+    if (strchr(a->case_path, '/') != NULL || access(a->case_path, F_OK) == 0) return;
+    int n = snprintf(a->shipped_case, sizeof a->shipped_case, "%s/%s", TTBI_CASES_DIR, a->case_path);
+    if (n < (int)sizeof a->shipped_case && access(a->shipped_case, F_OK) == 0)
+        a->case_path = a->shipped_case;
 }
 
 static int parse_args(int argc, char **argv, cli_args *a)
@@ -102,6 +120,7 @@ static int parse_args(int argc, char **argv, cli_args *a)
         fprintf(stderr, "ttbi: %s needs a case file\n", a->command);
         return -1;
     }
+    find_shipped_case(a);
     return 0;
 }
 
