@@ -115,10 +115,11 @@ static void girder_nodes_and_elements(const case_bridge *b, const double *brk, l
 }
 
 /* Number the girder DOFs, leaving out those fixed by supports. */
-static void number_girder_dofs(const case_bridge *b, bridge_mesh *m, long *next)
+static ttbi_status number_girder_dofs(const case_bridge *b, bridge_mesh *m, long *next)
 {
     int *fixed = calloc((size_t)m->n_girder_nodes * 3, sizeof *fixed);
-    for (int s = 0; s < b->n_supports && fixed; s++) {
+    if (fixed == NULL) return TTBI_ERR_NOMEM; /* not "nothing fixed": a different model */
+    for (int s = 0; s < b->n_supports; s++) {
         long node = nearest_girder_node(m, b->supports[s].x_m);
         fixed[3 * node + 0] |= b->supports[s].fix_u;
         fixed[3 * node + 1] |= b->supports[s].fix_v;
@@ -126,8 +127,9 @@ static void number_girder_dofs(const case_bridge *b, bridge_mesh *m, long *next)
     }
     for (long n = 0; n < m->n_girder_nodes; n++)
         for (int d = 0; d < 3; d++)
-            m->node_dof[n][d] = (fixed && fixed[3 * n + d]) ? -1 : (*next)++;
+            m->node_dof[n][d] = fixed[3 * n + d] ? -1 : (*next)++;
     free(fixed);
+    return TTBI_OK;
 }
 
 /* Pier p as a vertical member hanging from its girder node down to a clamped foundation. */
@@ -180,7 +182,7 @@ ttbi_status bridge_mesh_build(const case_bridge *b, bridge_mesh *mesh, ttbi_erro
         goto nomem;
     girder_nodes_and_elements(b, brk, n_brk, mesh);
     long next_dof = 0;
-    number_girder_dofs(b, mesh, &next_dof);
+    if (number_girder_dofs(b, mesh, &next_dof) != TTBI_OK) goto nomem;
     long node = mesh->n_girder_nodes, elem = mesh->n_girder_elements;
     for (int p = 0; p < b->n_piers; p++) add_pier(b, p, mesh, &node, &elem, &next_dof);
     mesh->n_nodes = node;
