@@ -89,7 +89,11 @@ $(BUILD)/ttbi: $(CLI_OBJ) $(BUILD)/libttbi.a
 
 $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a $(LIBS) $(CMOCKA_LIBS)
+	$(CC) $(CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a $(LIBS) $(CMOCKA_LIBS) \
+	  $(TEST_LDFLAGS)
+
+# Allocation failures injected into the library's own code (the static library's objects).
+$(BUILD)/tests/test_alloc_failure: TEST_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free
 
 # Every test program runs from the top directory; the last line counts all cmocka tests.
 # tests/test_install.c inspects an installation into TEST_PREFIX, made first, and checks that
