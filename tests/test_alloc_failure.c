@@ -11,6 +11,7 @@
  * results bit for bit — and every block must be freed again (the wrappers count the live
  * blocks; valgrind confirms it).
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,9 +34,12 @@ static long n_calls; /* allocations since the count was reset */
 static long fail_at; /* the allocation (1-based) that fails; 0: none */
 static long n_live;  /* blocks allocated and not yet freed */
 
+/* Is this the allocation to fail?  It fails as the C library's would, with ENOMEM. */
 static int fails_now(void)
 {
-    return ++n_calls == fail_at;
+    if (!(++n_calls == fail_at)) return 0;
+    errno = ENOMEM;
+    return 1;
 }
 
 void *__wrap_malloc(size_t size)
