@@ -2,8 +2,9 @@
  * test_install.c — the library as installed (issue 10): `make test` first installs into
  * TEST_PREFIX (and installs into TEST_UNINSTALLED and uninstalls again).  The installed tree is
  * complete, libttbi.so exports only ttbi_* under the soname libttbi.so.MAJOR, the library has no
- * writable global data, the installed example programs build from the installed files alone
- * (pkg-config) and run, and the installed CLI finds its own plot scripts and cases.
+ * writable global data, the installed example programs and the README's minimal program build
+ * from the installed files alone (pkg-config) and run, and the installed CLI finds its own plot
+ * scripts and cases.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -153,6 +154,20 @@ static void test_the_installed_examples_build_and_run(void **state)
     assert_non_null(strstr(out, "from C++: invalid input: from-cxx:"));
 }
 
+/* The README's minimal program (the first C block of its Embedding section), as printed there. */
+static void test_the_readme_program_builds_and_runs(void **state)
+{
+    (void)state;
+    char out[4096];
+    int rc = command("awk '/^## Embedding/ {e = 1} e && /^```c$/ {f = 1; next} f && /^```$/ "
+                     "{exit} f' README.md >build/tests/install_scratch/host.c && "
+                     "cd build/tests/install_scratch && " ISOLATED "sh -c 'cc -std=c99 -pedantic "
+                     "-Wall -Wextra -Werror -o host host.c $(pkg-config --cflags --libs ttbi)' "
+                     "2>&1 && LD_LIBRARY_PATH=" TEST_PREFIX "/lib ./host 2>&1", out, sizeof out);
+    if (rc != 0) fail_msg("the README's program failed (%d): %s", rc, out);
+    assert_non_null(strstr(out, "ttbi " TTBI_VERSION ": peak midspan "));
+}
+
 /* The installed CLI, from a directory that is not the checkout: a shipped case by its name,
  * and the installed plot scripts. */
 static void test_the_installed_cli_finds_its_cases_and_plots(void **state)
@@ -178,6 +193,7 @@ int main(void)
         cmocka_unit_test(test_only_ttbi_symbols_are_exported),
         cmocka_unit_test(test_no_writable_global_data),
         cmocka_unit_test_setup_teardown(test_the_installed_examples_build_and_run, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_the_readme_program_builds_and_runs, setup, teardown),
         cmocka_unit_test_setup_teardown(test_the_installed_cli_finds_its_cases_and_plots, setup,
                                         teardown),
     };
