@@ -150,6 +150,8 @@ bench: $(BUILD)/bench/ttbi_bench
 # directories change (the recorded prefix).
 INSTALL_CLI_OBJ := $(CLI_SRC:src/%.c=$(BUILD)/install/obj/%.o)
 
+FORCE:
+
 $(BUILD)/install/dirs: FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' >$@

@@ -2,7 +2,8 @@
  * test_embed_api.c — the embedding API of ttbi.h (issue 10): version and status names, a case
  * from memory, the observer against history.csv, ttbi_sim_advance in slices against one run,
  * what a second run and mixed calls start from, cancellation by the observer, the last error in
- * the handle, two simulations in two threads, and a library that prints nothing.
+ * the handle, the IDA integrator observed, two simulations in two threads, and a library that
+ * prints nothing.
  */
 #include <fcntl.h>
 #include <pthread.h>
@@ -357,6 +358,28 @@ static void test_errors_are_kept_in_the_handle(void **state)
     ttbi_case_free(c);
 }
 
+/* The IDA integrator (whole runs only) reaches the observer too, at the same output times. */
+static void test_ida_run_is_observed(void **state)
+{
+    (void)state;
+    const char *newmark[] = {"solver.t_end_s=0.2", "outputs.every=10"};
+    const char *ida[] = {"solver.t_end_s=0.2", "outputs.every=10", "solver.integrator=ida"};
+    ttbi_case *c_newmark = load(newmark, 2), *c_ida = load(ida, 3);
+    series a = {0}, b = {0};
+    run_observed(c_newmark, &a);
+    run_observed(c_ida, &b);
+    assert_int_equal(a.n_rows, 21);
+    assert_int_equal(b.n_rows, a.n_rows);
+    for (size_t r = 0; r < a.n_rows; r++) {
+        assert_close(b.t_s[r], a.t_s[r], 0, 1e-9);
+        assert_close(b.values[r * b.n_values], a.values[r * a.n_values], 1e-2, 1e-6);
+    }
+    series_free(&a);
+    series_free(&b);
+    ttbi_case_free(c_newmark);
+    ttbi_case_free(c_ida);
+}
+
 typedef struct {
     const ttbi_case *c;
     series s;
@@ -463,6 +486,7 @@ int main(void)
         cmocka_unit_test(test_second_run_and_mixed_calls_start_over),
         cmocka_unit_test(test_cancel_from_the_observer),
         cmocka_unit_test(test_errors_are_kept_in_the_handle),
+        cmocka_unit_test(test_ida_run_is_observed),
         cmocka_unit_test(test_two_threads_match_one_after_the_other),
         cmocka_unit_test(test_the_library_prints_nothing),
     };
