@@ -91,7 +91,8 @@ TTBI_API ttbi_status ttbi_case_load(const char *path, const char *const *overrid
  * means "<buffer>".  A relative irregularity.file is taken from
  * name_for_errors' directory when it has one, else from the working directory.  Errors as
  * ttbi_case_load (TTBI_ERR_INPUT also for a NULL yaml).  Thread-safe. */
-TTBI_API ttbi_status ttbi_case_load_buffer(const char *yaml, size_t len, const char *name_for_errors,
+TTBI_API ttbi_status ttbi_case_load_buffer(const char *yaml, size_t len,
+                                           const char *name_for_errors,
                                            const char *const *overrides, size_t n_overrides,
                                            ttbi_case **out, ttbi_error *err);
 

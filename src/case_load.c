@@ -1560,8 +1560,8 @@ ttbi_status ttbi_case_load(const char *path, const char *const *overrides, size_
 {
     error_clear(err);
     if (out != NULL) *out = NULL;
-    TRY(check_arguments("ttbi_case_load: path", path, path != NULL ? path : "", overrides, n_overrides,
-                        out, err));
+    TRY(check_arguments("ttbi_case_load: path", path, path != NULL ? path : "", overrides,
+                        n_overrides, out, err));
     loader ld = {.file = path, .err = err};
     return load_new_case(&ld, overrides, n_overrides, out);
 }
@@ -1573,7 +1573,8 @@ ttbi_status ttbi_case_load_buffer(const char *yaml, size_t len, const char *name
     error_clear(err);
     if (out != NULL) *out = NULL;
     const char *name = name_for_errors != NULL ? name_for_errors : "<buffer>";
-    TRY(check_arguments("ttbi_case_load_buffer: yaml", yaml, name, overrides, n_overrides, out, err));
+    TRY(check_arguments("ttbi_case_load_buffer: yaml", yaml, name, overrides, n_overrides, out,
+                        err));
     loader ld = {.file = name, .text = yaml, .text_length = len, .err = err};
     return load_new_case(&ld, overrides, n_overrides, out);
 }

@@ -63,7 +63,8 @@ static void usage(FILE *f)
 static void find_shipped_case(cli_args *a)
 {
     if (strchr(a->case_path, '/') != NULL || access(a->case_path, F_OK) == 0) return;
-    int n = snprintf(a->shipped_case, sizeof a->shipped_case, "%s/%s", TTBI_CASES_DIR, a->case_path);
+    int n = snprintf(a->shipped_case, sizeof a->shipped_case, "%s/%s", TTBI_CASES_DIR,
+                     a->case_path);
     if (n < (int)sizeof a->shipped_case && access(a->shipped_case, F_OK) == 0)
         a->case_path = a->shipped_case;
 }

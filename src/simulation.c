@@ -218,11 +218,13 @@ static ttbi_status sample_probes(ttbi_sim *sim, double t_s, const double *x, con
 {
     double t0 = now_s();
     int n = sim->c.outputs.n_probes;
-    for (int i = 0; i < n; i++) sim->values[i] = probe_sample(&sim->probes[i], &sim->sys, x, v, a, t_s);
+    for (int i = 0; i < n; i++)
+        sim->values[i] = probe_sample(&sim->probes[i], &sim->sys, x, v, a, t_s);
     sim->sampled = 1;
     if (history != NULL) history_write_row(history, t_s, sim->values, n);
     sim->stats.time_output_s += now_s() - t0;
-    if (sim->observer == NULL || sim->observer(sim->observer_user, t_s, sim->values, (size_t)n) == 0)
+    if (sim->observer == NULL ||
+        sim->observer(sim->observer_user, t_s, sim->values, (size_t)n) == 0)
         return TTBI_OK;
     error_set(err, NULL, 0, 0, "cancelled by the observer at t = %.6f s", t_s);
     return TTBI_ERR_CANCELLED;

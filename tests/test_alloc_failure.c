@@ -144,8 +144,9 @@ static long fail_each_allocation(operation op)
             fail_msg("allocation %ld of %ld failed, the operation succeeded with other results "
                      "(%.17g, expected %.17g)", k, n_total, fingerprint, expected);
         n_fallbacks += st == TTBI_OK;
-        if (st != TTBI_OK && err.message[0] == '\0') fail_msg("allocation %ld of %ld: status %s, no message", k,
-                                             n_total, ttbi_status_name(st));
+        if (st != TTBI_OK && err.message[0] == '\0')
+            fail_msg("allocation %ld of %ld: status %s, no message", k, n_total,
+                     ttbi_status_name(st));
         if (n_live != live_before) fail_msg("allocation %ld of %ld: %ld blocks leaked (%s: %s)", k,
                                             n_total, n_live - live_before, ttbi_status_name(st),
                                             err.message);
@@ -186,7 +187,8 @@ static int setup(void **state)
     case_length = fread(text, 1, sizeof text, f);
     fclose(f);
     case_text = text;
-    return ttbi_case_load("cases/small-system.yaml", sets, 2, &small_case, NULL) == TTBI_OK ? 0 : -1;
+    ttbi_status st = ttbi_case_load("cases/small-system.yaml", sets, 2, &small_case, NULL);
+    return st == TTBI_OK ? 0 : -1;
 }
 
 static int teardown(void **state)

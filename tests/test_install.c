@@ -132,7 +132,8 @@ static void test_the_installed_examples_build_and_run(void **state)
     char out[4096];
     int rc = command("cd build/tests/install_scratch && " ISOLATED
                      "sh -c 'cc -std=c99 -pedantic -Wall -Wextra -Werror -o monitor "
-                     TEST_PREFIX "/share/ttbi/examples/monitor.c $(pkg-config --cflags --libs ttbi) "
+                     TEST_PREFIX "/share/ttbi/examples/monitor.c "
+                     "$(pkg-config --cflags --libs ttbi) "
                      "&& c++ -std=c++11 -pedantic -Wall -Wextra -Werror -o header_cxx "
                      TEST_PREFIX "/share/ttbi/examples/header_cxx.cpp "
                      "$(pkg-config --cflags --libs ttbi)' 2>&1", out, sizeof out);

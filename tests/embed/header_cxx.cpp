@@ -18,7 +18,8 @@ int main()
     static const char broken[] = "name: [unclosed\n";
     ttbi_case *c = nullptr;
     ttbi_error err;
-    ttbi_status st = ttbi_case_load_buffer(broken, sizeof broken - 1, "from-cxx", nullptr, 0, &c, &err);
+    ttbi_status st =
+        ttbi_case_load_buffer(broken, sizeof broken - 1, "from-cxx", nullptr, 0, &c, &err);
     char text[2048];
     ttbi_error_format(&err, text, sizeof text);
     std::printf("ttbi %s from C++: %s: %s\n", ttbi_version(), ttbi_status_name(st), text);
