@@ -186,7 +186,7 @@ TTBI_API ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, v
  *   overrides_used  n_overrides strings recorded in the summary (may be NULL when n is 0)
  *   progress, user  optional progress callback (NULL for none) and its argument
  * Errors: TTBI_ERR_INPUT (NULL sim), TTBI_ERR_DIVERGED, TTBI_ERR_SOLVER, TTBI_ERR_NOMEM,
- * TTBI_ERR_IO, TTBI_ERR_CANCELLED (no files are left behind after a failure). */
+ * TTBI_ERR_IO, TTBI_ERR_CANCELLED. */
 TTBI_API ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
                                   size_t n_overrides, ttbi_progress_fn progress, void *user,
                                   ttbi_error *err);
@@ -212,7 +212,7 @@ TTBI_API const ttbi_error *ttbi_sim_last_error(const ttbi_sim *sim);
 /* The model size and the solver counters so far into *out (the integrator string is static). */
 TTBI_API void ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out);
 
-/* Per-probe extremes of a finished run. */
+/* The extremes of a probe over the output steps so far. */
 typedef struct {
     const char *name;   /* column name without unit, e.g. "bridge_midspan_disp" */
     const char *unit;   /* "m", "m/s", "m/s^2", "N" */
@@ -241,8 +241,9 @@ typedef struct {
     double difference_pct;      /* 100 (run − reference) / reference */
 } ttbi_reference_result;
 
+/* The number of reference values of the case; reference i (i < the count), strings owned by
+ * sim.  TTBI_ERR_INPUT beyond. */
 TTBI_API size_t ttbi_sim_reference_count(const ttbi_sim *sim);
-/* Reference i (i < ttbi_sim_reference_count); strings owned by sim.  TTBI_ERR_INPUT beyond. */
 TTBI_API ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i,
                                                ttbi_reference_result *out);
 
