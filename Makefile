@@ -12,6 +12,8 @@ YAML_CFLAGS     ?= $(shell pkg-config --cflags yaml-0.1 2>/dev/null)
 YAML_LIBS       ?= $(shell pkg-config --libs yaml-0.1 2>/dev/null || echo -lyaml)
 FFTW_LIBS       ?= -lfftw3_threads -lfftw3 -lpthread
 LAPACK_LIBS     ?= -llapacke -llapack
+MPI_CFLAGS      ?= $(shell mpicc --showme:compile 2>/dev/null)
+MPI_LIBS        ?= $(shell mpicc --showme:link 2>/dev/null || echo -lmpi)
 CMOCKA_LIBS     ?= $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
 
 CFLAGS  += $(CSTD) $(OPT) $(WARN) -fPIC -Iinclude -Isrc $(KLU_CFLAGS) $(SUNDIALS_CFLAGS) $(YAML_CFLAGS) -MMD -MP
@@ -51,6 +53,9 @@ deps:
 # the CLI finds the plot scripts of this checkout (TTBI_PLOTS_DIR overrides at run time)
 $(BUILD)/obj/cli_plot.o: CFLAGS += -DTTBI_PLOTS_DIR='"$(CURDIR)/plots"'
 
+# Open MPI for `ttbi sweep --mpi`: only the command line compiles against it and links it
+$(BUILD)/obj/cli_sweep_mpi.o: CFLAGS += $(MPI_CFLAGS)
+
 $(BUILD)/obj/%.o: src/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
@@ -67,7 +72,7 @@ $(BUILD)/libttbi.so: $(LIB_OBJ)
 	$(CC) -shared -o $@ $^ $(LIBS)
 
 $(BUILD)/ttbi: $(CLI_OBJ) $(BUILD)/libttbi.a
-	$(CC) -o $@ $(CLI_OBJ) $(BUILD)/libttbi.a $(LIBS)
+	$(CC) -o $@ $(CLI_OBJ) $(BUILD)/libttbi.a $(LIBS) $(MPI_LIBS)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a
 	@mkdir -p $(dir $@)

@@ -140,6 +140,10 @@ outputs:
     - {name: wheel4_force, kind: contact_force, wagon: 15, wheel: 4}
     - {name: carbody_disp, kind: car_body, wagon: 15, quantity: displacement}
     - {name: carbody_acc, kind: car_body, wagon: 15, quantity: acceleration}
+    # the mid-span acceleration in the band EN 1990 A2.4.4.2.1 judges (up to 30 Hz here, the
+    # greatest of 30 Hz, 1.5 f1 and f3 for this bridge): 2nd-order Butterworth low-pass
+    - {name: bridge_midspan_acc_30Hz, kind: bridge, x_m: 162.7, quantity: acceleration,
+       lowpass_Hz: 30}
 # The paper's values (§4.2, Fig. 7): absolute maxima of the mid-span response.
 reference:
   - {probe: bridge_midspan_disp, value: 16.96e-3, unit: m, source: "paper, simulated (Fig. 7a)"}

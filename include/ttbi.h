@@ -123,6 +123,41 @@ TTBI_API size_t ttbi_sim_reference_count(const ttbi_sim *sim);
 TTBI_API ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i,
                                                ttbi_reference_result *out);
 
+/* ---- parametric studies -------------------------------------------------------------------- */
+
+/* A study file (cases/README.md, "Study files"): a base case, overrides for every point, axes of
+ * values or named variants (product or zip) and an optional Monte Carlo over irregularity.seed.
+ * Points are numbered from 0, the first axis varying slowest and the seed fastest; a group is a
+ * point of the axes without the seed (point = group * seeds + seed index, seeds >= 1).
+ * ttbi_study_load loads and validates every point (the base case with its overrides) and
+ * reports a bad value at the line and column of the study file that gave it.  A loaded study is
+ * read-only: its functions may be called from several threads at once. */
+typedef struct ttbi_study ttbi_study;
+
+TTBI_API ttbi_status ttbi_study_load(const char *path, ttbi_study **out, ttbi_error *err);
+TTBI_API void ttbi_study_free(ttbi_study *s);
+TTBI_API const char *ttbi_study_name(const ttbi_study *s);
+/* The base case's path as it is opened (relative to the working directory). */
+TTBI_API const char *ttbi_study_base(const ttbi_study *s);
+TTBI_API size_t ttbi_study_point_count(const ttbi_study *s);
+TTBI_API size_t ttbi_study_group_count(const ttbi_study *s);
+/* The number of seeds of the Monte Carlo, 0 when the study has no seeds block. */
+TTBI_API size_t ttbi_study_seed_count(const ttbi_study *s);
+TTBI_API size_t ttbi_study_axis_count(const ttbi_study *s);
+/* The axis's name (its `name`, else its key); NULL beyond the count. */
+TTBI_API const char *ttbi_study_axis_name(const ttbi_study *s, size_t axis);
+/* The point's value on an axis as written in the file, or its variant's name. */
+TTBI_API const char *ttbi_study_point_label(const ttbi_study *s, size_t point, size_t axis);
+/* The irregularity seed the point runs with, -1 when its irregularity is not a PSD sample. */
+TTBI_API long ttbi_study_point_seed(const ttbi_study *s, size_t point);
+/* The point's overrides ("key.path=value", owned by the study) into texts[0 .. max); returns
+ * their number (at most 64). */
+TTBI_API size_t ttbi_study_point_overrides(const ttbi_study *s, size_t point, const char **texts,
+                                           size_t max);
+/* The point's case, to run like any other; free it with ttbi_case_free. */
+TTBI_API ttbi_status ttbi_study_point_case(const ttbi_study *s, size_t point, ttbi_case **out,
+                                           ttbi_error *err);
+
 /* ---- track irregularity ------------------------------------------------------------------- */
 
 /* Write the irregularity of the case's run to dir/irregularity.csv (x_m, r_m; r positive down,

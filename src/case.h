@@ -117,6 +117,7 @@ typedef struct {
     char spectrum[CASE_NAME_MAX];
     double lambda_min_m, lambda_max_m, ramp_m;
     unsigned long seed;
+    double scale;                      /* psd / file: factor on the sampled profile (1 = as is) */
     char file[CASE_PATH_MAX];
 } case_irregularity;
 

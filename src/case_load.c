@@ -336,9 +336,13 @@ static const field_spec psd_fields[] = {
     INTEGER("seed", OPTIONAL, &R_SEED, 1, "random seed", NO_DEST),
     NUMBER("ramp_m", OPTIONAL, &R_NONNEG, 10.0, "m", "fade-in over the first metres travelled",
            AT(case_irregularity, ramp_m)),
+    NUMBER("scale", OPTIONAL, &R_NONNEG, 1.0, "", "factor on the sampled profile",
+           AT(case_irregularity, scale)),
 };
 static const field_spec file_fields[] = {
     TEXT("file", "profile CSV file"),
+    NUMBER("scale", OPTIONAL, &R_NONNEG, 1.0, "", "factor on the profile",
+           AT(case_irregularity, scale)),
 };
 static const map_spec irregularity_kind_specs[] = {NO_KEYS, SPEC(sine_fields), SPEC(psd_fields),
                                                    SPEC(file_fields)};

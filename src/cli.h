@@ -34,6 +34,11 @@ typedef struct {
 int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets, const char *dir,
                    const crosscheck_tolerances *tol, int (*make_dir)(const char *));
 
+/* `ttbi sweep`: the points of a study into DIR (cli_sweep.c); jobs <= 0 means one worker per
+ * core; mpi != 0 hands the points to Open MPI ranks instead.  An exit code. */
+int cli_sweep(const char *study_path, const char *dir, long jobs, int mpi,
+              int (*make_dir)(const char *));
+
 /* SIGINT / SIGTERM: the handler records the signal, the run stops at the end of its step
  * (cli_signals.c).  cli_signal_received() is the signal number, 0 if none; the exit code of an
  * interrupted command is 128 + that number (130 for SIGINT, 143 for SIGTERM). */

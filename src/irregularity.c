@@ -15,6 +15,13 @@ struct irregularity {
     irregularity_table table;                   /* psd, file */
 };
 
+/* r ← scale · r (irregularity.scale, a study of the irregularity's amplitude) */
+static void scale_table(irregularity_table *t, double scale)
+{
+    if (scale == 1.0) return;
+    for (long i = 0; i < t->n; i++) t->r_m[i] *= scale;
+}
+
 ttbi_status irregularity_create(const case_irregularity *spec, double x_begin_m, double x_end_m,
                                 irregularity **out, ttbi_error *err)
 {
@@ -44,6 +51,7 @@ ttbi_status irregularity_create(const case_irregularity *spec, double x_begin_m,
         irregularity_free(ir);
         return status;
     }
+    if (spec->kind == IRREG_PSD || spec->kind == IRREG_FILE) scale_table(&ir->table, spec->scale);
     *out = ir;
     return TTBI_OK;
 }

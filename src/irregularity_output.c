@@ -2,7 +2,7 @@
  * irregularity_output.c — the irregularity a run uses, written for inspection (paper Fig. 6):
  * DIR/irregularity.csv (x_m, r_m over every position a wheel takes) and, for a PSD sample,
  * DIR/irregularity_psd.csv (Ω, the Welch estimate of the sample and the analytic spectrum,
- * one-sided in m²/(rad/m); irregularity_spectrum.h).
+ * one-sided in m²/(rad/m), times scale² under irregularity.scale; irregularity_spectrum.h).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -52,8 +52,8 @@ static ttbi_status write_psd(const char *dir, const case_irregularity *spec,
         const double w_lo = 2 * M_PI / spec->lambda_max_m, w_hi = 2 * M_PI / spec->lambda_min_m;
         for (long k = 1; k <= seg / 2; k++) {
             double w = 2 * M_PI * (double)k / ((double)seg * t->dx_m);
-            fprintf(o.file, "%.6e,%.6e,%.6e,%d\n", w, S[k], irregularity_spectrum_S(&sp, w),
-                    w >= w_lo && w <= w_hi);
+            double S_target = spec->scale * spec->scale * irregularity_spectrum_S(&sp, w);
+            fprintf(o.file, "%.6e,%.6e,%.6e,%d\n", w, S[k], S_target, w >= w_lo && w <= w_hi);
         }
         st = output_commit(&o, err);
     }

@@ -1,7 +1,7 @@
 /*
- * main.c — `ttbi run | check | modes`, --help, --version.  Parses the command line, loads the
- * case (with --set overrides) before touching any output directory, and maps library statuses to
- * exit codes (cli.h).
+ * main.c — `ttbi run | check | modes | irregularity | crosscheck | sweep | plot`, --help,
+ * --version.  Parses the command line, loads the case (with --set overrides) before touching
+ * any output directory, and maps library statuses to exit codes (cli.h).
  */
 #include <errno.h>
 #include <stdio.h>
@@ -18,6 +18,8 @@ typedef struct {
     const char *sets[MAX_SETS];
     size_t n_sets;
     long n_modes;
+    long jobs; /* sweep -j; 0 = one per core */
+    int mpi;   /* sweep --mpi */
     crosscheck_tolerances tol;
 } cli_args;
 
@@ -30,6 +32,7 @@ static void usage(FILE *f)
             "       ttbi irregularity CASE.yaml -o DIR [--set key.path=value]...\n"
             "       ttbi crosscheck CASE.yaml -o DIR [--peak-disp-pct P] [--peak-pct P] [--rms-pct P]\n"
             "                       [--set key.path=value]...\n"
+            "       ttbi sweep STUDY.yaml -o DIR [-j N] [--mpi]\n"
             "       ttbi plot DIR\n"
             "       ttbi --help | --version\n"
             "\n"
@@ -44,7 +47,11 @@ static void usage(FILE *f)
             "          the peaks, their difference and the RMS difference of the histories, in %% of\n"
             "          the peak; exit 1 beyond the tolerances (defaults 0.5 %% for displacement\n"
             "          peaks, 3 %% for other peaks, 2 %% RMS)\n"
-            "  plot    render the gnuplot scripts of plots/ to PNG files in DIR (a run's output)\n"
+            "  sweep   every point of a study file into DIR/points/NNNN with N worker processes\n"
+            "          (default: one per core; --mpi: the ranks of mpirun), skipping complete\n"
+            "          points; DIR/sweep.csv and, with seeds, DIR/sweep_stats.csv\n"
+            "  plot    render the gnuplot scripts of plots/ to PNG files in DIR (a run's or a\n"
+            "          study's output)\n"
             "\n"
             "exit status: 0 success, 1 the run failed, 2 bad input or usage\n"
             "case format: cases/README.md\n");
@@ -63,7 +70,8 @@ static int parse_args(int argc, char **argv, cli_args *a)
                       : !strcmp(arg, "--peak-pct")    ? &a->tol.other_pct
                       : !strcmp(arg, "--rms-pct")     ? &a->tol.rms_pct
                                                       : NULL;
-        if ((!strcmp(arg, "-o") || !strcmp(arg, "--set") || !strcmp(arg, "-n") || pct) &&
+        if ((!strcmp(arg, "-o") || !strcmp(arg, "--set") || !strcmp(arg, "-n") ||
+             !strcmp(arg, "-j") || pct) &&
             i + 1 >= argc) {
             fprintf(stderr, "ttbi: %s needs a value\n", arg);
             return -1;
@@ -89,7 +97,16 @@ static int parse_args(int argc, char **argv, cli_args *a)
                 fprintf(stderr, "ttbi: -n expects a positive integer, got '%s'\n", argv[i]);
                 return -1;
             }
-        } else if (arg[0] == '-') {
+        } else if (!strcmp(arg, "-j")) {
+            char *end;
+            a->jobs = strtol(argv[++i], &end, 10);
+            if (*end || a->jobs < 1 || a->jobs > 4096) {
+                fprintf(stderr, "ttbi: -j expects a number of worker processes from 1 to 4096, "
+                                "got '%s'\n", argv[i]);
+                return -1;
+            }
+        } else if (!strcmp(arg, "--mpi")) a->mpi = 1;
+        else if (arg[0] == '-') {
             fprintf(stderr, "ttbi: unknown option '%s'\n", arg);
             return -1;
         } else if (a->case_path == NULL) a->case_path = arg;
@@ -99,7 +116,8 @@ static int parse_args(int argc, char **argv, cli_args *a)
         }
     }
     if (a->case_path == NULL) {
-        fprintf(stderr, "ttbi: %s needs a case file\n", a->command);
+        fprintf(stderr, "ttbi: %s needs a %s file\n", a->command,
+                strcmp(a->command, "sweep") ? "case" : "study");
         return -1;
     }
     return 0;
@@ -262,6 +280,17 @@ int main(int argc, char **argv)
             return EXIT_BAD_INPUT;
         }
         return cli_crosscheck(a.case_path, a.sets, a.n_sets, a.out_dir, &a.tol, make_directory);
+    }
+    if (!strcmp(a.command, "sweep")) {
+        if (a.out_dir == NULL) {
+            fprintf(stderr, "ttbi: sweep needs -o DIR\n");
+            return EXIT_BAD_INPUT;
+        }
+        if (a.n_sets > 0) {
+            fprintf(stderr, "ttbi: sweep takes no --set; put overrides in the study's set:\n");
+            return EXIT_BAD_INPUT;
+        }
+        return cli_sweep(a.case_path, a.out_dir, a.jobs, a.mpi, make_directory);
     }
     fprintf(stderr, "ttbi: unknown command '%s'\n", a.command);
     usage(stderr);

@@ -38,6 +38,7 @@ static case_irregularity psd_spec(const char *spectrum, double lambda_min_m, dou
     spec.lambda_max_m = lambda_max_m;
     spec.ramp_m = ramp_m;
     spec.seed = seed;
+    spec.scale = 1.0;
     return spec;
 }
 
@@ -333,6 +334,7 @@ static void test_create_and_evaluate(void **state)
     case_irregularity file_spec;
     memset(&file_spec, 0, sizeof file_spec);
     file_spec.kind = IRREG_FILE;
+    file_spec.scale = 1.0;
     snprintf(file_spec.file, sizeof file_spec.file, "tests/data/profile_ok.csv");
     irregularity *ir;
     ttbi_error err;
