@@ -54,12 +54,13 @@ int sweep_run_point(const ttbi_study *s, const char *dir, size_t point,
     ttbi_error err;
     ttbi_status st = ttbi_study_point_case(s, point, &c, &err);
     if (st == TTBI_OK && make_dir(point_dir) != 0) {
-        fprintf(stderr, "ttbi: point %zu: cannot create directory '%s': %s\n", point, point_dir,
-                strerror(errno));
+        snprintf(err.message, sizeof err.message, "cannot create directory '%.900s': %s",
+                 point_dir, strerror(errno));
+        err.file[0] = '\0';
         st = TTBI_ERR_IO;
     } else if (st == TTBI_OK && (st = ttbi_sim_create(c, &sim, &err)) == TTBI_OK)
         st = ttbi_sim_run(sim, point_dir, sets, n_sets, stop_on_signal, NULL, &err);
-    if (st != TTBI_OK && st != TTBI_ERR_IO) {
+    if (st != TTBI_OK) {
         ttbi_error_format(&err, buf, sizeof buf);
         fprintf(stderr, "ttbi: point %zu: %s\n", point, buf);
     }
@@ -180,7 +181,7 @@ int cli_sweep(const char *study_path, const char *dir, long jobs, int mpi,
     ttbi_status st = ttbi_study_load(study_path, &s, &err);
     if (st != TTBI_OK) { /* nothing is written for a bad study */
         cli_print_error(&err);
-        return cli_exit_code(st);
+        return st == TTBI_ERR_NOMEM ? EXIT_RUN_FAILED : EXIT_BAD_INPUT;
     }
     cli_signals_install();
     sweep_counts counts = {0};

@@ -1,0 +1,215 @@
+/*
+ * test_study.c — study files (issue 8): the expansion of axes (product and zip) and seeds into
+ * points in the documented order, each point's overrides and the case they make, and every
+ * point validated before anything runs, with the error at the line and column of the study file.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "assert_close.h"
+#include "case.h"
+
+static char dir[64];
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(dir, sizeof dir, "/tmp/ttbi_study_XXXXXX");
+    return mkdtemp(dir) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+/* Write text to DIR/name with every "@TOP@" replaced by the checkout's directory (the tests run
+ * from it); the path into path. */
+static void write_study(const char *name, const char *text, char *path, size_t size)
+{
+    char top[512];
+    assert_non_null(getcwd(top, sizeof top));
+    snprintf(path, size, "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    for (const char *at; (at = strstr(text, "@TOP@")) != NULL; text = at + 5)
+        fprintf(f, "%.*s%s", (int)(at - text), text, top);
+    fputs(text, f);
+    fclose(f);
+}
+
+static ttbi_study *load_ok(const char *name, const char *text)
+{
+    char path[256];
+    write_study(name, text, path, sizeof path);
+    ttbi_study *s = NULL;
+    ttbi_error err;
+    if (ttbi_study_load(path, &s, &err) != TTBI_OK)
+        fail_msg("%s:%ld:%ld: %s", err.file, err.line, err.column, err.message);
+    return s;
+}
+
+/* The study must fail to load with the error at line:column of the study file and msg in it. */
+static void load_bad(const char *text, long line, long column, const char *msg)
+{
+    char path[256];
+    write_study("bad.yaml", text, path, sizeof path);
+    ttbi_study *s = NULL;
+    ttbi_error err;
+    ttbi_status st = ttbi_study_load(path, &s, &err);
+    if (st != TTBI_ERR_INPUT || strcmp(err.file, path) != 0 || err.line != line ||
+        err.column != column || strstr(err.message, msg) == NULL)
+        fail_msg("status %d at %s:%ld:%ld: %s\nexpected %s:%ld:%ld: ...%s...", st, err.file,
+                 err.line, err.column, err.message, path, line, column, msg);
+    assert_null(s);
+}
+
+static const char product_study[] =
+    "base: base.yaml\n"
+    "set: {solver.t_end_s: 0.5}\n"
+    "axes:\n"
+    "  - key: bridge.stiffness_factor\n"
+    "    values: [1.0, 0.9, 0.8]\n"
+    "  - name: load\n"
+    "    variants:\n"
+    "      - {name: light, set: {train.vehicle_types.0.m_c_kg: 8.0e4}}\n"
+    "      - {name: heavy, set: {train.vehicle_types.0.m_c_kg: 1.0e5, train.speed_m_s: 20}}\n"
+    "seeds: {count: 3, first: 5}\n";
+
+static void test_product_order_and_overrides(void **state)
+{
+    (void)state;
+    /* the base is relative to the study file's directory: the fixture copied beside it */
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "cp tests/data/case_psd.yaml '%s/base.yaml'", dir);
+    assert_int_equal(system(cmd), 0);
+    ttbi_study *s = load_ok("product.yaml", product_study);
+    assert_int_equal(ttbi_study_point_count(s), 18);
+    assert_int_equal(ttbi_study_group_count(s), 6);
+    assert_int_equal(ttbi_study_seed_count(s), 3);
+    assert_int_equal(ttbi_study_axis_count(s), 2);
+    assert_string_equal(ttbi_study_name(s), "product");
+    assert_string_equal(ttbi_study_axis_name(s, 0), "bridge.stiffness_factor");
+    assert_string_equal(ttbi_study_axis_name(s, 1), "load");
+    /* point 11 = group 3 (0.9, heavy), seed index 2 (seed 7) */
+    assert_string_equal(ttbi_study_point_label(s, 11, 0), "0.9");
+    assert_string_equal(ttbi_study_point_label(s, 11, 1), "heavy");
+    assert_int_equal(ttbi_study_point_seed(s, 11), 7);
+    assert_string_equal(ttbi_study_point_label(s, 0, 0), "1.0");
+    assert_string_equal(ttbi_study_point_label(s, 3, 1), "heavy");
+    assert_string_equal(ttbi_study_point_label(s, 17, 0), "0.8");
+    const char *o[64];
+    size_t n = ttbi_study_point_overrides(s, 11, o, 64);
+    assert_int_equal(n, 5);
+    assert_string_equal(o[0], "solver.t_end_s=0.5");
+    assert_string_equal(o[1], "bridge.stiffness_factor=0.9");
+    assert_string_equal(o[2], "train.vehicle_types.0.m_c_kg=1.0e5");
+    assert_string_equal(o[3], "train.speed_m_s=20");
+    assert_string_equal(o[4], "irregularity.seed=7");
+    ttbi_case *c;
+    ttbi_error err;
+    assert_int_equal(ttbi_study_point_case(s, 11, &c, &err), TTBI_OK);
+    assert_close(c->bridge.stiffness_factor, 0.9, 0, 0);
+    assert_close(c->train.vehicle_types[0].m_c_kg, 1.0e5, 0, 0);
+    assert_close(c->train.speed_m_s, 20, 0, 0);
+    assert_close(c->solver.t_end_s, 0.5, 0, 0);
+    assert_int_equal(c->irregularity.seed, 7);
+    ttbi_case_free(c);
+    assert_int_equal(ttbi_study_point_case(s, 18, &c, &err), TTBI_ERR_INPUT);
+    ttbi_study_free(s);
+}
+
+static void test_zip_and_no_seeds(void **state)
+{
+    (void)state;
+    ttbi_study *s = load_ok("zip.yaml",
+                            "name: zipped\n"
+                            "base: @TOP@/cases/small-system.yaml\n"
+                            "axes:\n"
+                            "  - {key: train.speed_km_h, values: [60, 80, 100], name: speed}\n"
+                            "  - {key: bridge.damping.ratio, values: [0.01, 0.02, 0.03]}\n"
+                            "combine: zip\n");
+    assert_int_equal(ttbi_study_point_count(s), 3);
+    assert_int_equal(ttbi_study_group_count(s), 3);
+    assert_int_equal(ttbi_study_seed_count(s), 0);
+    assert_string_equal(ttbi_study_name(s), "zipped");
+    assert_string_equal(ttbi_study_axis_name(s, 0), "speed");
+    assert_string_equal(ttbi_study_point_label(s, 2, 0), "100");
+    assert_string_equal(ttbi_study_point_label(s, 2, 1), "0.03");
+    assert_int_equal(ttbi_study_point_seed(s, 1), -1); /* a sine irregularity has no seed */
+    ttbi_case *c;
+    ttbi_error err;
+    assert_int_equal(ttbi_study_point_case(s, 1, &c, &err), TTBI_OK);
+    assert_close(c->train.speed_m_s, 80 / 3.6, 1e-15, 0);
+    assert_close(c->bridge.damping_ratio, 0.02, 0, 0);
+    ttbi_case_free(c);
+    ttbi_study_free(s);
+}
+
+/* A bad value in the last point, a key no case has, a seed for a sine, and the file's own errors:
+ * each is reported at once, at the study file's line and column. */
+static void test_validation_errors(void **state)
+{
+    (void)state;
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes:\n"
+             "  - key: train.speed_km_h\n"
+             "    values: [60, 80, 100, 120, -5]\n",
+             4, 32, "point 4 (train.speed_km_h=-5): train.speed_km_h=-5:");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes:\n"
+             "  - name: v\n"
+             "    variants:\n"
+             "      - {name: a, set: {bridge.stifness_factor: 0.9}}\n",
+             5, 49, "unknown key 'stifness_factor'");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{key: bridge.stiffness_factor, values: [1]}]\n"
+             "seeds: {count: 2}\n",
+             3, 16, "unknown key 'seed' in irregularity");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes:\n"
+             "  - {key: train.speed_km_h, values: [60, 80]}\n"
+             "  - {key: bridge.damping.ratio, values: [0.01]}\n"
+             "combine: zip\n",
+             3, 3, "same number of values");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axis: []\n",
+             2, 1, "unknown key 'axis'");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{key: train.speed_km_h, values: []}]\n",
+             2, 40, "expected a non-empty list");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{key: train.speed_km_h, values: [80]}]\n"
+             "seeds: {count: 0}\n",
+             3, 16, "expected an integer >= 1");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{key: train.speed_km_h, values: [[80]]}]\n",
+             2, 41, "expected a single value");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{key: train.speed_km_h, values: [80]}]\n"
+             "combine: cross\n",
+             3, 10, "expected product");
+    /* an error of the base case itself is reported in the base case, naming the point */
+    char path[256];
+    write_study("nobase.yaml", "base: no-such-case.yaml\naxes: [{key: a.b, values: [1]}]\n",
+                path, sizeof path);
+    ttbi_study *s;
+    ttbi_error err;
+    assert_int_not_equal(ttbi_study_load(path, &s, &err), TTBI_OK);
+    assert_non_null(strstr(err.file, "no-such-case.yaml"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_product_order_and_overrides),
+        cmocka_unit_test(test_zip_and_no_seeds),
+        cmocka_unit_test(test_validation_errors),
+    };
+    return cmocka_run_group_tests_name("study", tests, setup, teardown);
+}
