@@ -25,6 +25,11 @@ void cli_progress_finish(cli_progress *p);
 
 /* `ttbi plot DIR`: render the plots/ scripts whose inputs DIR holds; an exit code. */
 int cli_plot(const char *dir);
+/* The figures of a study directory (sweep.csv, sweep_stats.csv, points/); an exit code. */
+int cli_plot_study(const char *dir);
+/* gnuplot on plots/SCRIPT.gp with dir, plots and extra_vars ("a='x'; b=2") set: 0 on success,
+ * −1 if gnuplot is missing, 1 if it failed. */
+int cli_gnuplot(const char *dir, const char *script, const char *extra_vars);
 
 /* `ttbi crosscheck`: Newmark and IDA on the same case into DIR/newmark and DIR/ida, compared;
  * tolerances in % (of the Newmark peak); an exit code. */

@@ -1,6 +1,7 @@
 /*
  * cli_plot.c — `ttbi plot DIR`: renders the gnuplot scripts of plots/ off-screen (pngcairo) from
- * a run's CSV files.  A script runs only when the files and columns it needs are there.
+ * a run's CSV files.  A script runs only when the files and columns it needs are there.  A study
+ * directory (one with sweep.csv) has figures of its own (cli_plot_study.c).
  */
 #include <errno.h>
 #include <spawn.h>
@@ -8,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -59,11 +61,10 @@ static const char *plots_dir(void)
     return env && *env ? env : TTBI_PLOTS_DIR;
 }
 
-/* Run gnuplot on one script; 0 on success, −1 if gnuplot is missing, 1 if it failed. */
-static int run_gnuplot(const char *dir, const char *script)
+int cli_gnuplot(const char *dir, const char *script, const char *extra_vars)
 {
-    char vars[2600], path[1200];
-    snprintf(vars, sizeof vars, "dir='%s'; plots='%s'", dir, plots_dir());
+    char vars[8192], path[1200];
+    snprintf(vars, sizeof vars, "dir='%s'; plots='%s'; %s", dir, plots_dir(), extra_vars);
     snprintf(path, sizeof path, "%s/%s.gp", plots_dir(), script);
     const char *gnuplot = getenv("TTBI_GNUPLOT") ? getenv("TTBI_GNUPLOT") : "gnuplot";
     char *argv[] = {(char *)gnuplot, "-e", vars, path, NULL};
@@ -79,13 +80,16 @@ static int run_gnuplot(const char *dir, const char *script)
 
 int cli_plot(const char *dir)
 {
+    char sweep[1200];
+    snprintf(sweep, sizeof sweep, "%s/sweep.csv", dir);
+    if (access(sweep, R_OK) == 0) return cli_plot_study(dir);
     int drawn = 0, failed = 0;
     for (size_t i = 0; i < sizeof plots / sizeof *plots; i++) {
         if (!has_columns(dir, &plots[i])) {
             printf("skipped %s: %s/%s lacks its columns\n", plots[i].script, dir, plots[i].file);
             continue;
         }
-        int rc = run_gnuplot(dir, plots[i].script);
+        int rc = cli_gnuplot(dir, plots[i].script, "");
         if (rc < 0) {
             fprintf(stderr, "ttbi: gnuplot not found (install gnuplot-nox, e.g. make deps, or set "
                             "TTBI_GNUPLOT)\n");

@@ -208,6 +208,28 @@ static void test_softer_girder_deflects_more(void **state)
     assert_close(ratio, 1.25, 0.02, 0);
 }
 
+static int is_png(const char *name)
+{
+    char path[512];
+    unsigned char magic[8] = {0};
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "rb");
+    size_t got = f ? fread(magic, 1, 8, f) : 0;
+    if (f) fclose(f);
+    return got == 8 && memcmp(magic, "\x89PNG\r\n\x1a\n", 8) == 0;
+}
+
+/* ttbi plot on a study directory: the peaks per point and the overlaid histories. */
+static void test_study_figures(void **state)
+{
+    (void)state;
+    char cmd[600], out[4096];
+    snprintf(cmd, sizeof cmd, "./build/ttbi plot '%s/j1'", dir);
+    assert_int_equal(shell(cmd, out, sizeof out), 0);
+    assert_true(is_png("j1/fig_study_peaks.png"));
+    assert_true(is_png("j1/fig_study_histories.png"));
+}
+
 static void test_complete_points_are_skipped(void **state)
 {
     (void)state;
@@ -316,6 +338,7 @@ int main(void)
         cmocka_unit_test(test_workers_and_mpi_give_identical_tables),
         cmocka_unit_test(test_stats_summarise_the_rows),
         cmocka_unit_test(test_softer_girder_deflects_more),
+        cmocka_unit_test(test_study_figures),
         cmocka_unit_test(test_complete_points_are_skipped),
         cmocka_unit_test(test_interrupted_study_resumes),
         cmocka_unit_test(test_failing_point_does_not_stop_the_others),
