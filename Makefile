@@ -88,6 +88,7 @@ test: all $(TEST_BIN)
 CHOLMOD_LIBS ?= -lcholmod
 BENCH_OCTAVE ?= yes
 BENCH_ARGS   ?=
+BENCH_STUDY  ?= yes
 BENCH_SRC := $(wildcard tests/bench/*.c)
 BENCH_OBJ := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/obj/bench/%.o)
 
@@ -100,7 +101,7 @@ $(BUILD)/bench/ttbi_bench: $(BENCH_OBJ) $(BUILD)/obj/tests/case_builders.o $(BUI
 	$(CC) -o $@ $(BENCH_OBJ) $(BUILD)/obj/tests/case_builders.o $(BUILD)/libttbi.a \
 	  $(CHOLMOD_LIBS) $(LIBS)
 
-bench: $(BUILD)/bench/ttbi_bench
+bench: all $(BUILD)/bench/ttbi_bench
 	@if [ "$(BENCH_OCTAVE)" = yes ] && ! command -v octave-cli >/dev/null 2>&1 && \
 	    ! command -v octave >/dev/null 2>&1; then \
 	  echo "bench: installing Octave for the A\\b comparison (BENCH_OCTAVE=no skips it)"; \
@@ -112,6 +113,8 @@ bench: $(BUILD)/bench/ttbi_bench
 	  echo "bench: Octave could not be installed (see $(BUILD)/bench/octave-install.log)"; \
 	fi
 	./$(BUILD)/bench/ttbi_bench -o $(BUILD)/bench/report.txt $(BENCH_ARGS)
+	@if [ "$(BENCH_STUDY)" != no ]; then sh tests/bench/study_bench.sh $(BUILD)/bench/report.txt \
+	  $(if $(findstring --quick,$(BENCH_ARGS)),quick,); fi
 
 -include $(BENCH_OBJ:.o=.d)
 
