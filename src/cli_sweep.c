@@ -108,13 +108,13 @@ static void forward_signal(const worker *w, size_t n, int signo)
     for (size_t i = 0; i < n; i++) kill(w[i].pid, signo);
 }
 
-/* Wait for one worker to end; record its point's result and free its slot.  0 when interrupted
- * by a signal before any worker ended. */
-static int reap_worker(worker *w, size_t *n_running, sweep_counts *counts)
+/* Wait for one worker to end (or a signal to arrive); record its point's result and free its
+ * slot. */
+static void reap_worker(worker *w, size_t *n_running, sweep_counts *counts)
 {
     int status;
     pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) return 0;
+    if (pid < 0) return;
     for (size_t i = 0; i < *n_running; i++) {
         if (w[i].pid != pid) continue;
         int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -127,9 +127,8 @@ static int reap_worker(worker *w, size_t *n_running, sweep_counts *counts)
                         WTERMSIG(status));
         }
         w[i] = w[--*n_running];
-        return 1;
+        return;
     }
-    return 1;
 }
 
 static int run_local(const ttbi_study *s, const char *dir, long jobs,
@@ -155,7 +154,8 @@ static int run_local(const ttbi_study *s, const char *dir, long jobs,
             w[n_running++] = (worker){pid, todo[next++]};
         }
         if (n_running == 0) break;
-        if (!reap_worker(w, &n_running, counts) && cli_signal_received() && !forwarded) {
+        reap_worker(w, &n_running, counts);
+        if (cli_signal_received() && !forwarded) { /* a kill of this process alone */
             forward_signal(w, n_running, cli_signal_received());
             forwarded = 1;
         }
