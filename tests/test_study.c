@@ -9,24 +9,8 @@
 #include <unistd.h>
 
 #include "assert_close.h"
+#include "scratch_dir.h"
 #include "case.h"
-
-static char dir[64];
-
-static int setup(void **state)
-{
-    (void)state;
-    snprintf(dir, sizeof dir, "/tmp/ttbi_study_XXXXXX");
-    return mkdtemp(dir) ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    return system(cmd) == 0 ? 0 : -1;
-}
 
 /* Write text to DIR/name with every "@TOP@" replaced by the checkout's directory (the tests run
  * from it); the path into path. */
@@ -34,7 +18,7 @@ static void write_study(const char *name, const char *text, char *path, size_t s
 {
     char top[512];
     assert_non_null(getcwd(top, sizeof top));
-    snprintf(path, size, "%s/%s", dir, name);
+    snprintf(path, size, "%s/%s", scratch_dir(), name);
     FILE *f = fopen(path, "w");
     assert_non_null(f);
     for (const char *at; (at = strstr(text, "@TOP@")) != NULL; text = at + 5)
@@ -86,7 +70,7 @@ static void test_product_order_and_overrides(void **state)
     (void)state;
     /* the base is relative to the study file's directory: the fixture copied beside it */
     char cmd[256];
-    snprintf(cmd, sizeof cmd, "cp tests/data/case_psd.yaml '%s/base.yaml'", dir);
+    snprintf(cmd, sizeof cmd, "cp tests/data/case_psd.yaml '%s/base.yaml'", scratch_dir());
     assert_int_equal(system(cmd), 0);
     ttbi_study *s = load_ok("product.yaml", product_study);
     assert_int_equal(ttbi_study_point_count(s), 18);
@@ -211,5 +195,5 @@ int main(void)
         cmocka_unit_test(test_zip_and_no_seeds),
         cmocka_unit_test(test_validation_errors),
     };
-    return cmocka_run_group_tests_name("study", tests, setup, teardown);
+    return cmocka_run_group_tests_name("study", tests, scratch_dir_create, scratch_dir_remove);
 }

@@ -16,23 +16,7 @@
 #include <unistd.h>
 
 #include "assert_close.h"
-
-static char dir[64];
-
-static int setup(void **state)
-{
-    (void)state;
-    snprintf(dir, sizeof dir, "/tmp/ttbi_sweep_XXXXXX");
-    return mkdtemp(dir) ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    return system(cmd) == 0 ? 0 : -1;
-}
+#include "scratch_dir.h"
 
 /* DIR/name holding a study of the small PSD case: stiffness 1.0 and 0.8, seeds 1–3, the train
  * until t_end_s (its front wheel reaches the 32 m girder at 0.9 s, its last leaves at 3.9 s). */
@@ -40,7 +24,7 @@ static void write_study(const char *name, double t_end_s, char *path, size_t siz
 {
     char top[512];
     assert_non_null(getcwd(top, sizeof top));
-    snprintf(path, size, "%s/%s", dir, name);
+    snprintf(path, size, "%s/%s", scratch_dir(), name);
     FILE *f = fopen(path, "w");
     assert_non_null(f);
     fprintf(f, "base: %s/tests/data/case_psd.yaml\n"
@@ -55,7 +39,7 @@ static void write_study(const char *name, double t_end_s, char *path, size_t siz
 static int shell(const char *cmd, char *out, size_t n)
 {
     char full[2048], path[128];
-    snprintf(path, sizeof path, "%s/stdout.txt", dir);
+    snprintf(path, sizeof path, "%s/stdout.txt", scratch_dir());
     snprintf(full, sizeof full, "%s >'%s' 2>&1", cmd, path);
     int status = system(full);
     FILE *f = fopen(path, "r");
@@ -68,14 +52,14 @@ static int shell(const char *cmd, char *out, size_t n)
 static int sweep(const char *study, const char *out_name, const char *extra, char *out, size_t n)
 {
     char cmd[1024];
-    snprintf(cmd, sizeof cmd, "./build/ttbi sweep '%s' -o '%s/%s' %s", study, dir, out_name, extra);
+    snprintf(cmd, sizeof cmd, "./build/ttbi sweep '%s' -o '%s/%s' %s", study, scratch_dir(), out_name, extra);
     return shell(cmd, out, n);
 }
 
 static int same_file(const char *a, const char *b)
 {
     char cmd[1024], out[256];
-    snprintf(cmd, sizeof cmd, "cmp '%s/%s' '%s/%s'", dir, a, dir, b);
+    snprintf(cmd, sizeof cmd, "cmp '%s/%s' '%s/%s'", scratch_dir(), a, scratch_dir(), b);
     return shell(cmd, out, sizeof out) == 0;
 }
 
@@ -83,7 +67,7 @@ static int exists(const char *name)
 {
     char path[512];
     struct stat st;
-    snprintf(path, sizeof path, "%s/%s", dir, name);
+    snprintf(path, sizeof path, "%s/%s", scratch_dir(), name);
     return stat(path, &st) == 0;
 }
 
@@ -98,7 +82,7 @@ typedef struct {
 static void csv_read(const char *name, csv *t)
 {
     char path[512], line[8192];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
+    snprintf(path, sizeof path, "%s/%s", scratch_dir(), name);
     FILE *f = fopen(path, "r");
     assert_non_null(f);
     assert_non_null(fgets(t->header, sizeof t->header, f));
@@ -144,7 +128,7 @@ static void test_workers_and_mpi_give_identical_tables(void **state)
     char cmd[1024];
     snprintf(cmd, sizeof cmd, "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
              "OMPI_MCA_btl=self,vader mpirun --oversubscribe -np 2 ./build/ttbi sweep '%s' -o "
-             "'%s/mpi' --mpi", study, dir);
+             "'%s/mpi' --mpi", study, scratch_dir());
     int rc = shell(cmd, out, sizeof out);
     if (rc != 0) fail_msg("mpirun exit %d:\n%s", rc, out);
     assert_true(same_file("j1/sweep.csv", "mpi/sweep.csv"));
@@ -212,7 +196,7 @@ static int is_png(const char *name)
 {
     char path[512];
     unsigned char magic[8] = {0};
-    snprintf(path, sizeof path, "%s/%s", dir, name);
+    snprintf(path, sizeof path, "%s/%s", scratch_dir(), name);
     FILE *f = fopen(path, "rb");
     size_t got = f ? fread(magic, 1, 8, f) : 0;
     if (f) fclose(f);
@@ -224,7 +208,7 @@ static void test_study_figures(void **state)
 {
     (void)state;
     char cmd[600], out[4096];
-    snprintf(cmd, sizeof cmd, "./build/ttbi plot '%s/j1'", dir);
+    snprintf(cmd, sizeof cmd, "./build/ttbi plot '%s/j1'", scratch_dir());
     assert_int_equal(shell(cmd, out, sizeof out), 0);
     assert_true(is_png("j1/fig_study_peaks.png"));
     assert_true(is_png("j1/fig_study_histories.png"));
@@ -236,16 +220,16 @@ static void test_complete_points_are_skipped(void **state)
     char study[256], out[16384], path[512];
     write_study("study.yaml", 1.5, study, sizeof study);
     struct stat before, after;
-    snprintf(path, sizeof path, "%s/j1/points/0000/history.csv", dir);
+    snprintf(path, sizeof path, "%s/j1/points/0000/history.csv", scratch_dir());
     assert_int_equal(stat(path, &before), 0);
-    snprintf(path, sizeof path, "%s/j1/points/0004/summary.yaml", dir);
+    snprintf(path, sizeof path, "%s/j1/points/0004/summary.yaml", scratch_dir());
     assert_int_equal(remove(path), 0);
     char cmd[600];
-    snprintf(cmd, sizeof cmd, "cp '%s/j1/sweep.csv' '%s/j1_before.csv'", dir, dir);
+    snprintf(cmd, sizeof cmd, "cp '%s/j1/sweep.csv' '%s/j1_before.csv'", scratch_dir(), scratch_dir());
     assert_int_equal(system(cmd), 0);
     assert_int_equal(sweep(study, "j1", "-j 2", out, sizeof out), 0);
     assert_non_null(strstr(out, "1 points run, 5 skipped"));
-    snprintf(path, sizeof path, "%s/j1/points/0000/history.csv", dir);
+    snprintf(path, sizeof path, "%s/j1/points/0000/history.csv", scratch_dir());
     assert_int_equal(stat(path, &after), 0);
     assert_true(before.st_mtim.tv_sec == after.st_mtim.tv_sec &&
                 before.st_mtim.tv_nsec == after.st_mtim.tv_nsec);
@@ -266,7 +250,7 @@ static void test_interrupted_study_resumes(void **state)
     (void)state;
     char study[256], out[16384], target[512];
     write_study("long.yaml", 4.0, study, sizeof study);
-    snprintf(target, sizeof target, "%s/interrupted", dir);
+    snprintf(target, sizeof target, "%s/interrupted", scratch_dir());
     pid_t pid = fork();
     if (pid == 0) {
         freopen("/dev/null", "w", stdout);
@@ -304,8 +288,8 @@ static void test_failing_point_does_not_stop_the_others(void **state)
     (void)state;
     char study[256], out[16384], cmd[600];
     write_study("study.yaml", 1.5, study, sizeof study);
-    snprintf(cmd, sizeof cmd, "mkdir -p '%s/failing/points' && touch '%s/failing/points/0001'", dir,
-             dir);
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s/failing/points' && touch '%s/failing/points/0001'", scratch_dir(),
+             scratch_dir());
     assert_int_equal(system(cmd), 0);
     assert_int_equal(sweep(study, "failing", "-j 2", out, sizeof out), 1);
     assert_non_null(strstr(out, "ttbi: point 1: "));
@@ -321,7 +305,7 @@ static void test_bad_study_writes_nothing(void **state)
 {
     (void)state;
     char path[256], out[4096];
-    snprintf(path, sizeof path, "%s/bad.yaml", dir);
+    snprintf(path, sizeof path, "%s/bad.yaml", scratch_dir());
     FILE *f = fopen(path, "w");
     assert_non_null(f);
     fprintf(f, "base: ../no/such/case.yaml\naxes: [{key: solver.dt_s, values: [1e-3]}]\n");
@@ -344,5 +328,5 @@ int main(void)
         cmocka_unit_test(test_failing_point_does_not_stop_the_others),
         cmocka_unit_test(test_bad_study_writes_nothing),
     };
-    return cmocka_run_group_tests_name("sweep", tests, setup, teardown);
+    return cmocka_run_group_tests_name("sweep", tests, scratch_dir_create, scratch_dir_remove);
 }

@@ -1,0 +1,13 @@
+/*
+ * scratch_dir.h — one temporary directory per test program, as cmocka group fixtures:
+ * cmocka_run_group_tests_name(name, tests, scratch_dir_create, scratch_dir_remove), and
+ * scratch_dir() for its path (/tmp/ttbi_test_XXXXXX) in the tests.
+ */
+#ifndef TTBI_SCRATCH_DIR_H
+#define TTBI_SCRATCH_DIR_H
+
+int scratch_dir_create(void **state);
+int scratch_dir_remove(void **state);
+const char *scratch_dir(void);
+
+#endif
