@@ -1,6 +1,6 @@
 # What would it take to reach the paper's mid-span acceleration (1.56 m/s² simulated, 1.95 m/s²
 # measured; the base case gives 0.18 m/s² with the displacement within 8 % of the measurement)?
-# Each variant changes one assumption of the base case; five irregularity samples each.
+# Each variant changes one assumption of the base case; three irregularity samples each.
 #  - damping: Rayleigh at the first two modes (2.23 and 2.42 Hz, the default) damps 10–30 Hz by
 #    4–13 % of critical; fitted at f1 = 2.23 Hz and 30 Hz instead it stays near 2 % up to 30 Hz;
 #  - shortest wavelength 0.5 m instead of 1 m (with 0.125 m rail elements: 4 per wavelength);
@@ -21,4 +21,4 @@ axes:
       - {name: scale-2,        set: {irregularity.scale: 2}}
       - {name: scale-5,        set: {irregularity.scale: 5}}
       - {name: scale-10,       set: {irregularity.scale: 10}}
-seeds: {count: 5, first: 1}
+seeds: {count: 3, first: 1}
