@@ -4,7 +4,8 @@
 #  - damping: Rayleigh at the first two modes (2.23 and 2.42 Hz, the default) damps 10–30 Hz by
 #    4–13 % of critical; fitted at f1 = 2.23 Hz and 30 Hz instead it stays near 2 % up to 30 Hz;
 #  - shortest wavelength 0.5 m instead of 1 m (with 0.125 m rail elements: 4 per wavelength);
-#  - German high-interference and US FRA class 4, 5 and 6 spectra over the same 1–10 m band;
+#  - German high-interference and US FRA class 1 to 6 spectra over the same 1–10 m band (class 1
+#    the roughest track, 6 the smoothest);
 #  - the irregularity amplitude scaled by 2, 5 and 10 (irregularity.scale).
 name: yellow-river-acceleration
 base: yellow-river.yaml
@@ -15,6 +16,9 @@ axes:
       - {name: rayleigh-f1-30Hz, set: {bridge.damping.f1_Hz: 2.233557, bridge.damping.f2_Hz: 30}}
       - {name: lambda-min-0.5m, set: {irregularity.lambda_min_m: 0.5, track.element_length_m: 0.125}}
       - {name: german-high,    set: {irregularity.spectrum: german_high}}
+      - {name: fra-class-1,    set: {irregularity.spectrum: fra1}}
+      - {name: fra-class-2,    set: {irregularity.spectrum: fra2}}
+      - {name: fra-class-3,    set: {irregularity.spectrum: fra3}}
       - {name: fra-class-4,    set: {irregularity.spectrum: fra4}}
       - {name: fra-class-5,    set: {irregularity.spectrum: fra5}}
       - {name: fra-class-6,    set: {irregularity.spectrum: fra6}}

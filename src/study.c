@@ -16,7 +16,7 @@
 #include "error.h"
 #include "yaml_tree.h"
 
-enum { STUDY_MAX_AXES = 8, STUDY_LABEL_MAX = 64, STUDY_POINTS_MAX = 10000000 };
+enum { STUDY_MAX_AXES = 8, STUDY_LABEL_MAX = 64, STUDY_POINTS_MAX = 1000000 };
 
 /* "key=value" and where in the study file it came from. */
 typedef struct {
@@ -238,14 +238,14 @@ static ttbi_status read_axes(study_loader *ld, int list)
 }
 
 static ttbi_status read_integer(const study_loader *ld, int node, const char *key, long lo,
-                                long *out)
+                                long hi, long *out)
 {
     const char *text = yaml_tree_scalar(&ld->tree, node);
     char *end = NULL;
     long v = text ? strtol(text, &end, 10) : 0;
-    if (text == NULL || end == text || *end != '\0' || v < lo) {
-        char expected[64];
-        snprintf(expected, sizeof expected, "expected an integer >= %ld", lo);
+    if (text == NULL || end == text || *end != '\0' || v < lo || v > hi) {
+        char expected[80];
+        snprintf(expected, sizeof expected, "expected an integer >= %ld and <= %ld", lo, hi);
         return fail_at(ld, node, "seeds.%s: %s", key, expected);
     }
     *out = v;
@@ -263,12 +263,13 @@ static ttbi_status read_seeds(study_loader *ld, int map)
     int count_node = value_of(ld, map, "count"), first_node = value_of(ld, map, "first");
     if (st == TTBI_OK && count_node == 0)
         st = fail_at(ld, map, "%s: %s", "seeds", "missing key count; expected the number of seeds");
-    if (st == TTBI_OK) st = read_integer(ld, count_node, "count", 1, &count);
-    if (st == TTBI_OK && first_node) st = read_integer(ld, first_node, "first", 0, &first);
+    if (st == TTBI_OK) st = read_integer(ld, count_node, "count", 1, STUDY_POINTS_MAX, &count);
+    if (st == TTBI_OK && first_node)
+        st = read_integer(ld, first_node, "first", 0, 4294967295L - count + 1, &first);
     if (st != TTBI_OK) return st;
     study_axis *axis = &ld->s->axes[ld->s->n_axes];
     snprintf(axis->name, sizeof axis->name, "seed");
-    axis->n_levels = (int)(count < STUDY_POINTS_MAX ? count : STUDY_POINTS_MAX);
+    axis->n_levels = (int)count;
     if ((axis->levels = calloc((size_t)axis->n_levels, sizeof *axis->levels)) == NULL)
         return nomem(ld);
     for (int i = 0; i < axis->n_levels; i++) {
@@ -338,13 +339,13 @@ static ttbi_status count_points(study_loader *ld, int axes_node)
             return fail_at(ld, axes_node, "%s: %s", "combine: zip",
                            "expected every axis to have the same number of values");
         if (!s->zip && groups > STUDY_POINTS_MAX / n)
-            return fail_at(ld, axes_node, "%s: %s", "axes", "more than 10 million points");
+            return fail_at(ld, axes_node, "%s: %s", "axes", "more than a million points");
         groups = s->zip ? n : groups * n;
     }
     s->n_groups = groups;
     s->n_seeds = s->has_seeds ? (size_t)s->axes[s->n_axes].n_levels : 1;
     if (groups > STUDY_POINTS_MAX / s->n_seeds)
-        return fail_at(ld, axes_node, "%s: %s", "seeds", "more than 10 million points");
+        return fail_at(ld, axes_node, "%s: %s", "seeds", "more than a million points");
     s->n_points = groups * s->n_seeds;
     return TTBI_OK;
 }
