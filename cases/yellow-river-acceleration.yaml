@@ -2,7 +2,8 @@
 # measured; the base case gives 0.18 m/s² with the displacement within 8 % of the measurement)?
 # Each variant changes one assumption of the base case; three irregularity samples each.
 #  - damping: Rayleigh at the first two modes (2.23 and 2.42 Hz, the default) damps 10–30 Hz by
-#    4–13 % of critical; fitted at f1 = 2.23 Hz and 30 Hz instead it stays near 2 % up to 30 Hz;
+#    4.5–13 % of critical; fitted at f1 = 2.23 Hz and 30 Hz instead it stays between 1 % (at
+#    8.2 Hz) and 2 % over 2.23–30 Hz;
 #  - shortest wavelength 0.5 m instead of 1 m (with 0.125 m rail elements: 4 per wavelength);
 #  - German high-interference and US FRA class 1 to 6 spectra over the same 1–10 m band (class 1
 #    the roughest track, 6 the smoothest);
