@@ -13,6 +13,8 @@ YAML_CFLAGS     ?= $(shell pkg-config --cflags yaml-0.1 2>/dev/null)
 YAML_LIBS       ?= $(shell pkg-config --libs yaml-0.1 2>/dev/null || echo -lyaml)
 FFTW_LIBS       ?= -lfftw3_threads -lfftw3 -lpthread
 LAPACK_LIBS     ?= -llapacke -llapack
+MPI_CFLAGS      ?= $(shell mpicc --showme:compile 2>/dev/null)
+MPI_LIBS        ?= $(shell mpicc --showme:link 2>/dev/null || echo -lmpi)
 CMOCKA_LIBS     ?= $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
 PREFIX  ?= /usr/local
 DESTDIR ?=
@@ -66,6 +68,9 @@ $(LIB_OBJ): CFLAGS += -fvisibility=hidden
 # time); the installed CLI, built apart, those of DATADIR.
 $(CLI_OBJ): CFLAGS += -DTTBI_PLOTS_DIR='"$(CURDIR)/plots"' -DTTBI_CASES_DIR='"$(CURDIR)/cases"'
 
+# Open MPI for `ttbi sweep --mpi`: only the command line compiles against it and links it
+$(BUILD)/obj/cli_sweep_mpi.o: CFLAGS += $(MPI_CFLAGS)
+
 $(BUILD)/obj/%.o: src/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
@@ -85,7 +90,7 @@ $(BUILD)/$(SONAME) $(BUILD)/libttbi.so: $(SO_FILE)
 	ln -sf $(notdir $<) $@
 
 $(BUILD)/ttbi: $(CLI_OBJ) $(BUILD)/libttbi.a
-	$(CC) -o $@ $(CLI_OBJ) $(BUILD)/libttbi.a $(LIBS)
+	$(CC) -o $@ $(CLI_OBJ) $(BUILD)/libttbi.a $(LIBS) $(MPI_LIBS)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a
 	@mkdir -p $(dir $@)
@@ -118,6 +123,7 @@ test: all $(TEST_BIN) test-prefix
 CHOLMOD_LIBS ?= -lcholmod
 BENCH_OCTAVE ?= yes
 BENCH_ARGS   ?=
+BENCH_STUDY  ?= yes
 BENCH_SRC := $(wildcard tests/bench/*.c)
 BENCH_OBJ := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/obj/bench/%.o)
 
@@ -130,7 +136,7 @@ $(BUILD)/bench/ttbi_bench: $(BENCH_OBJ) $(BUILD)/obj/tests/case_builders.o $(BUI
 	$(CC) -o $@ $(BENCH_OBJ) $(BUILD)/obj/tests/case_builders.o $(BUILD)/libttbi.a \
 	  $(CHOLMOD_LIBS) $(LIBS)
 
-bench: $(BUILD)/bench/ttbi_bench
+bench: all $(BUILD)/bench/ttbi_bench
 	@if [ "$(BENCH_OCTAVE)" = yes ] && ! command -v octave-cli >/dev/null 2>&1 && \
 	    ! command -v octave >/dev/null 2>&1; then \
 	  echo "bench: installing Octave for the A\\b comparison (BENCH_OCTAVE=no skips it)"; \
@@ -142,6 +148,8 @@ bench: $(BUILD)/bench/ttbi_bench
 	  echo "bench: Octave could not be installed (see $(BUILD)/bench/octave-install.log)"; \
 	fi
 	./$(BUILD)/bench/ttbi_bench -o $(BUILD)/bench/report.txt $(BENCH_ARGS)
+	@if [ "$(BENCH_STUDY)" != no ]; then sh tests/bench/study_bench.sh $(BUILD)/bench/report.txt \
+	  $(if $(findstring --quick,$(BENCH_ARGS)),quick,); fi
 
 -include $(BENCH_OBJ:.o=.d)
 
@@ -161,8 +169,10 @@ $(BUILD)/install/obj/%.o: src/%.c $(BUILD)/install/dirs
 	$(CC) $(CFLAGS) -DTTBI_PLOTS_DIR='"$(DATADIR)/plots"' -DTTBI_CASES_DIR='"$(DATADIR)/cases"' \
 	  -c $< -o $@
 
+$(BUILD)/install/obj/cli_sweep_mpi.o: CFLAGS += $(MPI_CFLAGS)
+
 $(BUILD)/install/ttbi: $(INSTALL_CLI_OBJ) $(BUILD)/libttbi.a
-	$(CC) -o $@ $(INSTALL_CLI_OBJ) $(BUILD)/libttbi.a $(LIBS)
+	$(CC) -o $@ $(INSTALL_CLI_OBJ) $(BUILD)/libttbi.a $(LIBS) $(MPI_LIBS)
 
 $(BUILD)/install/ttbi.pc: ttbi.pc.in $(BUILD)/install/dirs
 	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|' \

@@ -25,6 +25,11 @@ void cli_progress_finish(cli_progress *p);
 
 /* `ttbi plot DIR`: render the plots/ scripts whose inputs DIR holds; an exit code. */
 int cli_plot(const char *dir);
+/* The figures of a study directory (sweep.csv, sweep_stats.csv, points/); an exit code. */
+int cli_plot_study(const char *dir);
+/* gnuplot on plots/SCRIPT.gp with dir, plots and extra_vars ("a='x'; b=2") set: 0 on success,
+ * −1 if gnuplot is missing, 1 if it failed. */
+int cli_gnuplot(const char *dir, const char *script, const char *extra_vars);
 
 /* `ttbi crosscheck`: Newmark and IDA on the same case into DIR/newmark and DIR/ida, compared;
  * tolerances in % (of the Newmark peak); an exit code. */
@@ -33,6 +38,11 @@ typedef struct {
 } crosscheck_tolerances;
 int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets, const char *dir,
                    const crosscheck_tolerances *tol, int (*make_dir)(const char *));
+
+/* `ttbi sweep`: the points of a study into DIR (cli_sweep.c); jobs <= 0 means one worker per
+ * core; mpi != 0 hands the points to Open MPI ranks instead.  An exit code. */
+int cli_sweep(const char *study_path, const char *dir, long jobs, int mpi,
+              int (*make_dir)(const char *));
 
 /* SIGINT / SIGTERM: the handler records the signal, the run stops at the end of its step
  * (cli_signals.c).  cli_signal_received() is the signal number, 0 if none; the exit code of an
