@@ -174,7 +174,7 @@ $(BUILD)/install/obj/cli_sweep_mpi.o: CFLAGS += $(MPI_CFLAGS)
 $(BUILD)/install/ttbi: $(INSTALL_CLI_OBJ) $(BUILD)/libttbi.a
 	$(CC) -o $@ $(INSTALL_CLI_OBJ) $(BUILD)/libttbi.a $(LIBS) $(MPI_LIBS)
 
-$(BUILD)/install/ttbi.pc: ttbi.pc.in $(BUILD)/install/dirs
+$(BUILD)/install/ttbi.pc: src/ttbi.pc.in $(BUILD)/install/dirs
 	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|' \
 	  -e 's|@VERSION@|$(VERSION)|; s|@LIBS@|$(strip $(LIBS))|' $< >$@
 
