@@ -58,9 +58,13 @@ typedef enum {
 
 typedef enum { OPTIONAL, REQUIRED, ONE_OF /* exactly one of this key and .exclusive */ } presence;
 
+/* Valid values lie in lo..hi (open or closed ends).  Where plausible_lo < plausible_hi, a valid
+ * value outside [plausible_lo, plausible_hi] is beyond any railway and refused as well (the
+ * plausibility bounds of cases/README.md); they are generous on purpose. */
 typedef struct {
     double lo, hi;
     int lo_open, hi_open;
+    double plausible_lo, plausible_hi;
 } range;
 
 typedef struct map_spec map_spec;
@@ -90,16 +94,50 @@ struct map_spec {
 #define NO_KEYS {NULL, 0, NULL}
 #define AT(T, member) offsetof(T, member)
 
-static const range R_ANY = {-HUGE_VAL, HUGE_VAL, 0, 0};
-static const range R_POSITIVE = {0.0, HUGE_VAL, 1, 0};      /* > 0 */
-static const range R_NONNEG = {0.0, HUGE_VAL, 0, 0};        /* >= 0 */
-static const range R_FROM_1 = {1.0, HUGE_VAL, 0, 0};        /* >= 1 */
-static const range R_RATIO = {0.0, 1.0, 0, 1};              /* [0, 1) */
-static const range R_BETA = {0.0, 0.5, 1, 0};               /* (0, 0.5] */
-static const range R_GAMMA = {0.5, 1.0, 0, 0};              /* [0.5, 1] */
-static const range R_OPEN_UNIT = {0.0, 1.0, 1, 1};          /* (0, 1) */
-static const range R_SEED = {0.0, 4294967295.0, 0, 0};      /* fits any unsigned long */
-static const range R_BOGIE = {1.0, 2.0, 0, 0};
+static const range R_ANY = {-HUGE_VAL, HUGE_VAL, 0, 0, 0, 0};
+static const range R_POSITIVE = {0.0, HUGE_VAL, 1, 0, 0, 0};      /* > 0 */
+static const range R_NONNEG = {0.0, HUGE_VAL, 0, 0, 0, 0};        /* >= 0 */
+static const range R_FROM_1 = {1.0, HUGE_VAL, 0, 0, 0, 0};        /* >= 1 */
+static const range R_RATIO = {0.0, 1.0, 0, 1, 0, 0};              /* [0, 1) */
+static const range R_BETA = {0.0, 0.5, 1, 0, 0, 0};               /* (0, 0.5] */
+static const range R_GAMMA = {0.5, 1.0, 0, 0, 0, 0};              /* [0.5, 1] */
+static const range R_OPEN_UNIT = {0.0, 1.0, 1, 1, 0, 0};          /* (0, 1) */
+static const range R_SEED = {0.0, 4294967295.0, 0, 0, 0, 0};      /* fits any unsigned long */
+static const range R_BOGIE = {1.0, 2.0, 0, 0, 0, 0};
+/* The plausibility bounds (cases/README.md, "Plausibility bounds"), units in the names. */
+#define POSITIVE_WITHIN(lo, hi) {0.0, HUGE_VAL, 1, 0, lo, hi}
+#define NONNEG_WITHIN(lo, hi) {0.0, HUGE_VAL, 0, 0, lo, hi}
+static const range R_MODULUS_PA = POSITIVE_WITHIN(1e6, 1e13);
+static const range R_DENSITY_KG_M3 = POSITIVE_WITHIN(1.0, 1e5);
+static const range R_AREA_M2 = POSITIVE_WITHIN(1e-6, 1e4);
+static const range R_INERTIA_M4 = POSITIVE_WITHIN(1e-12, 1e6);
+static const range R_SPAN_M = POSITIVE_WITHIN(0.1, 1e4);
+static const range R_GIRDER_ELEMENT_M = POSITIVE_WITHIN(1e-3, 1e3);
+static const range R_RAIL_ELEMENT_M = POSITIVE_WITHIN(1e-3, 100.0);
+static const range R_FACTOR = POSITIVE_WITHIN(1e-3, 100.0);
+static const range R_PIER_HEIGHT_M = POSITIVE_WITHIN(0.1, 1e3);
+static const range R_FREQUENCY_HZ = NONNEG_WITHIN(0.0, 1e4);
+static const range R_DAMPING_N_S_M2 = NONNEG_WITHIN(0.0, 1e10);
+static const range R_RAIL_MASS_KG_M = POSITIVE_WITHIN(1.0, 1e4);
+static const range R_BALLAST_N_M2 = POSITIVE_WITHIN(1e3, 1e12);
+static const range R_TRACK_LENGTH_M = NONNEG_WITHIN(0.0, 1e5);
+static const range R_MASS_KG = POSITIVE_WITHIN(1e-3, 1e7);
+static const range R_ROTARY_INERTIA_KG_M2 = POSITIVE_WITHIN(1e-6, 1e10);
+static const range R_VEHICLE_LENGTH_M = POSITIVE_WITHIN(1e-3, 1e3);
+static const range R_VEHICLE_SPACING_M = NONNEG_WITHIN(0.0, 1e3);
+static const range R_SUSPENSION_N_M = POSITIVE_WITHIN(1.0, 1e11);
+static const range R_SUSPENSION_N_S_M = NONNEG_WITHIN(0.0, 1e10);
+static const range R_CONTACT_N_M = POSITIVE_WITHIN(1e4, 1e12);
+static const range R_FORCE_N = {-HUGE_VAL, HUGE_VAL, 0, 0, -1e8, 1e8};
+static const range R_SPEED_M_S = POSITIVE_WITHIN(1e-3, 200.0);
+static const range R_SPEED_KM_H = POSITIVE_WITHIN(3.6e-3, 720.0);
+static const range R_POSITION_M = {-HUGE_VAL, HUGE_VAL, 0, 0, -1e6, 1e6};
+static const range R_GRAVITY_M_S2 = NONNEG_WITHIN(0.0, 100.0);
+static const range R_AMPLITUDE_M = {-HUGE_VAL, HUGE_VAL, 0, 0, -1.0, 1.0};
+static const range R_WAVELENGTH_M = POSITIVE_WITHIN(1e-2, 1e5);
+static const range R_DT_S = POSITIVE_WITHIN(1e-7, 1.0);
+static const range R_DURATION_S = POSITIVE_WITHIN(1e-6, 1e7);
+static const range R_DISTANCE_M = NONNEG_WITHIN(0.0, 1e6);
 
 #define NUMBER(k, pres, rng, def, unit_, doc_, dest)                                           \
     {.key = k, .type = V_NUMBER, .presence = pres, .range = rng, .default_value = def,         \
@@ -155,18 +193,18 @@ static const char PROBE_NAME_CHARS[] = "_"; /* probe names become CSV column nam
 
 /* bridge */
 static const field_spec girder_fields[] = {
-    NUMBER("E_Pa", REQUIRED, &R_POSITIVE, 0, "Pa", "Young's modulus of the girder",
+    NUMBER("E_Pa", REQUIRED, &R_MODULUS_PA, 0, "Pa", "Young's modulus of the girder",
            AT(case_bridge, E_Pa)),
-    NUMBER("density_kg_m3", REQUIRED, &R_POSITIVE, 0, "kg/m^3", "density of the girder",
+    NUMBER("density_kg_m3", REQUIRED, &R_DENSITY_KG_M3, 0, "kg/m^3", "density of the girder",
            AT(case_bridge, density_kg_m3)),
 };
 static const map_spec girder_spec = SPEC(girder_fields);
 
 static const field_spec section_fields[] = {
     NUMBER("x_m", REQUIRED, &R_ANY, 0, "m", "position of the key section", AT(case_section, x_m)),
-    NUMBER("area_m2", REQUIRED, &R_POSITIVE, 0, "m^2", "cross-section area",
+    NUMBER("area_m2", REQUIRED, &R_AREA_M2, 0, "m^2", "cross-section area",
            AT(case_section, area_m2)),
-    NUMBER("inertia_m4", REQUIRED, &R_POSITIVE, 0, "m^4", "second moment of area",
+    NUMBER("inertia_m4", REQUIRED, &R_INERTIA_M4, 0, "m^4", "second moment of area",
            AT(case_section, inertia_m4)),
 };
 static const map_spec section_spec = SPEC(section_fields);
@@ -179,14 +217,14 @@ static const map_spec support_spec = SPEC(support_fields);
 
 static const field_spec pier_fields[] = {
     NUMBER("x_m", REQUIRED, &R_ANY, 0, "m", "position of the pier", AT(case_pier, x_m)),
-    NUMBER("height_m", REQUIRED, &R_POSITIVE, 0, "m", "pier height", AT(case_pier, height_m)),
-    NUMBER("area_m2", REQUIRED, &R_POSITIVE, 0, "m^2", "pier cross-section area",
+    NUMBER("height_m", REQUIRED, &R_PIER_HEIGHT_M, 0, "m", "pier height", AT(case_pier, height_m)),
+    NUMBER("area_m2", REQUIRED, &R_AREA_M2, 0, "m^2", "pier cross-section area",
            AT(case_pier, area_m2)),
-    NUMBER("inertia_m4", REQUIRED, &R_POSITIVE, 0, "m^4", "pier second moment of area",
+    NUMBER("inertia_m4", REQUIRED, &R_INERTIA_M4, 0, "m^4", "pier second moment of area",
            AT(case_pier, inertia_m4)),
-    NUMBER("E_Pa", REQUIRED, &R_POSITIVE, 0, "Pa", "Young's modulus of the pier",
+    NUMBER("E_Pa", REQUIRED, &R_MODULUS_PA, 0, "Pa", "Young's modulus of the pier",
            AT(case_pier, E_Pa)),
-    NUMBER("density_kg_m3", REQUIRED, &R_POSITIVE, 0, "kg/m^3", "density of the pier",
+    NUMBER("density_kg_m3", REQUIRED, &R_DENSITY_KG_M3, 0, "kg/m^3", "density of the pier",
            AT(case_pier, density_kg_m3)),
     INTEGER("elements", OPTIONAL, &R_FROM_1, 10, "number of pier elements",
             AT(case_pier, n_elements)),
@@ -200,13 +238,13 @@ static const field_spec damping_fields[] = {
 static const field_spec rayleigh_fields[] = {
     NUMBER("ratio", REQUIRED, &R_RATIO, 0, "", "damping ratio at f1 and f2",
            AT(case_bridge, damping_ratio)),
-    NUMBER("f1_Hz", OPTIONAL, &R_NONNEG, 0, "Hz", "first Rayleigh frequency",
+    NUMBER("f1_Hz", OPTIONAL, &R_FREQUENCY_HZ, 0, "Hz", "first Rayleigh frequency",
            AT(case_bridge, damping_f1_Hz)),
-    NUMBER("f2_Hz", OPTIONAL, &R_NONNEG, 0, "Hz", "second Rayleigh frequency",
+    NUMBER("f2_Hz", OPTIONAL, &R_FREQUENCY_HZ, 0, "Hz", "second Rayleigh frequency",
            AT(case_bridge, damping_f2_Hz)),
 };
 static const field_spec viscous_fields[] = {
-    NUMBER("c_N_s_m2", REQUIRED, &R_NONNEG, 0, "N s/m^2", "viscous damping per metre of girder",
+    NUMBER("c_N_s_m2", REQUIRED, &R_DAMPING_N_S_M2, 0, "N s/m^2", "viscous damping per metre of girder",
            AT(case_bridge, damping_viscous_N_s_m2)),
 };
 static const map_spec damping_kind_specs[] = {NO_KEYS, SPEC(rayleigh_fields),
@@ -215,11 +253,11 @@ static const map_spec damping_spec = KINDED_SPEC(damping_fields, damping_kind_sp
 
 static const field_spec bridge_fields[] = {
     MAP("girder", REQUIRED, &girder_spec, "girder material"),
-    NUMBER_LIST("spans_m", &R_POSITIVE, "m", "span lengths"),
+    NUMBER_LIST("spans_m", &R_SPAN_M, "m", "span lengths"),
     LIST("sections", REQUIRED, &section_spec, "key sections {x_m, area_m2, inertia_m4}"),
-    NUMBER("element_length_m", OPTIONAL, &R_POSITIVE, 2.0, "m", "largest girder element",
+    NUMBER("element_length_m", OPTIONAL, &R_GIRDER_ELEMENT_M, 2.0, "m", "largest girder element",
            AT(case_bridge, element_length_m)),
-    NUMBER("stiffness_factor", OPTIONAL, &R_POSITIVE, 1.0, "", "factor on E of girder and piers",
+    NUMBER("stiffness_factor", OPTIONAL, &R_FACTOR, 1.0, "", "factor on E of girder and piers",
            AT(case_bridge, stiffness_factor)),
     LIST("supports", OPTIONAL, &support_spec, "supports {x_m, fix}"),
     LIST("piers", OPTIONAL, &pier_spec, "piers"),
@@ -229,33 +267,33 @@ static const map_spec bridge_spec = SPEC(bridge_fields);
 
 /* track */
 static const field_spec rail_fields[] = {
-    NUMBER("E_Pa", REQUIRED, &R_POSITIVE, 0, "Pa", "Young's modulus of the rail",
+    NUMBER("E_Pa", REQUIRED, &R_MODULUS_PA, 0, "Pa", "Young's modulus of the rail",
            AT(case_track, E_Pa)),
-    NUMBER("inertia_m4", REQUIRED, &R_POSITIVE, 0, "m^4", "second moment of area of the rail",
+    NUMBER("inertia_m4", REQUIRED, &R_INERTIA_M4, 0, "m^4", "second moment of area of the rail",
            AT(case_track, inertia_m4)),
-    NUMBER("mass_kg_m", REQUIRED, &R_POSITIVE, 0, "kg/m", "rail mass per metre",
+    NUMBER("mass_kg_m", REQUIRED, &R_RAIL_MASS_KG_M, 0, "kg/m", "rail mass per metre",
            AT(case_track, mass_kg_m)),
 };
 static const map_spec rail_spec = SPEC(rail_fields);
 
 static const field_spec ballast_fields[] = {
-    NUMBER("k_N_m2", REQUIRED, &R_POSITIVE, 0, "N/m^2", "ballast stiffness per metre of track",
+    NUMBER("k_N_m2", REQUIRED, &R_BALLAST_N_M2, 0, "N/m^2", "ballast stiffness per metre of track",
            AT(case_track, k_rb_N_m2)),
-    NUMBER("c_N_s_m2", REQUIRED, &R_NONNEG, 0, "N s/m^2", "ballast damping per metre of track",
+    NUMBER("c_N_s_m2", REQUIRED, &R_DAMPING_N_S_M2, 0, "N s/m^2", "ballast damping per metre of track",
            AT(case_track, c_rb_N_s_m2)),
 };
 static const map_spec ballast_spec = SPEC(ballast_fields);
 
 static const field_spec track_fields[] = {
     MAP("rail", REQUIRED, &rail_spec, "rail properties"),
-    NUMBER("element_length_m", OPTIONAL, &R_POSITIVE, 0.5, "m", "largest rail element",
+    NUMBER("element_length_m", OPTIONAL, &R_RAIL_ELEMENT_M, 0.5, "m", "largest rail element",
            AT(case_track, element_length_m)),
     MAP("ballast", REQUIRED, &ballast_spec, "ballast properties"),
-    NUMBER("approach_left_m", OPTIONAL, &R_NONNEG, 30.0, "m", "track length before the girder",
+    NUMBER("approach_left_m", OPTIONAL, &R_TRACK_LENGTH_M, 30.0, "m", "track length before the girder",
            AT(case_track, approach_left_m)),
-    NUMBER("approach_right_m", OPTIONAL, &R_NONNEG, 30.0, "m", "track length after the girder",
+    NUMBER("approach_right_m", OPTIONAL, &R_TRACK_LENGTH_M, 30.0, "m", "track length after the girder",
            AT(case_track, approach_right_m)),
-    NUMBER("end_ramp_m", OPTIONAL, &R_NONNEG, 10.0, "m",
+    NUMBER("end_ramp_m", OPTIONAL, &R_TRACK_LENGTH_M, 10.0, "m",
            "length over which a wheel entering or leaving the rail loads it gradually",
            AT(case_track, end_ramp_m)),
 };
@@ -269,27 +307,27 @@ static const field_spec vehicle_fields[] = {
     CHOICE("kind", REQUIRED, vehicle_kinds, "wagon, sprung_mass or moving_force"),
 };
 static const field_spec wagon_fields[] = {
-    VEHICLE_NUMBER("m_c_kg", &R_POSITIVE, "kg", "car-body mass", m_c_kg),
-    VEHICLE_NUMBER("I_c_kg_m2", &R_POSITIVE, "kg m^2", "car-body pitch inertia", I_c_kg_m2),
-    VEHICLE_NUMBER("m_t_kg", &R_POSITIVE, "kg", "bogie mass", m_t_kg),
-    VEHICLE_NUMBER("I_t_kg_m2", &R_POSITIVE, "kg m^2", "bogie pitch inertia", I_t_kg_m2),
-    VEHICLE_NUMBER("m_w_kg", &R_POSITIVE, "kg", "wheelset mass", m_w_kg),
-    VEHICLE_NUMBER("L_c_m", &R_POSITIVE, "m", "half bogie spacing", L_c_m),
-    VEHICLE_NUMBER("l_t_m", &R_POSITIVE, "m", "half axle base", l_t_m),
-    VEHICLE_NUMBER("length_m", &R_POSITIVE, "m", "wagon length", length_m),
-    VEHICLE_NUMBER("k2_N_m", &R_POSITIVE, "N/m", "secondary suspension stiffness", k2_N_m),
-    VEHICLE_NUMBER("c2_N_s_m", &R_NONNEG, "N s/m", "secondary suspension damping", c2_N_s_m),
-    VEHICLE_NUMBER("k_wr_N_m", &R_POSITIVE, "N/m", "wheel-rail contact stiffness", k_wr_N_m),
+    VEHICLE_NUMBER("m_c_kg", &R_MASS_KG, "kg", "car-body mass", m_c_kg),
+    VEHICLE_NUMBER("I_c_kg_m2", &R_ROTARY_INERTIA_KG_M2, "kg m^2", "car-body pitch inertia", I_c_kg_m2),
+    VEHICLE_NUMBER("m_t_kg", &R_MASS_KG, "kg", "bogie mass", m_t_kg),
+    VEHICLE_NUMBER("I_t_kg_m2", &R_ROTARY_INERTIA_KG_M2, "kg m^2", "bogie pitch inertia", I_t_kg_m2),
+    VEHICLE_NUMBER("m_w_kg", &R_MASS_KG, "kg", "wheelset mass", m_w_kg),
+    VEHICLE_NUMBER("L_c_m", &R_VEHICLE_LENGTH_M, "m", "half bogie spacing", L_c_m),
+    VEHICLE_NUMBER("l_t_m", &R_VEHICLE_LENGTH_M, "m", "half axle base", l_t_m),
+    VEHICLE_NUMBER("length_m", &R_VEHICLE_LENGTH_M, "m", "wagon length", length_m),
+    VEHICLE_NUMBER("k2_N_m", &R_SUSPENSION_N_M, "N/m", "secondary suspension stiffness", k2_N_m),
+    VEHICLE_NUMBER("c2_N_s_m", &R_SUSPENSION_N_S_M, "N s/m", "secondary suspension damping", c2_N_s_m),
+    VEHICLE_NUMBER("k_wr_N_m", &R_CONTACT_N_M, "N/m", "wheel-rail contact stiffness", k_wr_N_m),
 };
 static const field_spec sprung_mass_fields[] = {
-    VEHICLE_NUMBER("mass_kg", &R_POSITIVE, "kg", "sprung mass", mass_kg),
-    VEHICLE_NUMBER("k_N_m", &R_POSITIVE, "N/m", "spring stiffness", k_N_m),
-    NUMBER("length_m", OPTIONAL, &R_NONNEG, 0, "m", "spacing to the next vehicle",
+    VEHICLE_NUMBER("mass_kg", &R_MASS_KG, "kg", "sprung mass", mass_kg),
+    VEHICLE_NUMBER("k_N_m", &R_SUSPENSION_N_M, "N/m", "spring stiffness", k_N_m),
+    NUMBER("length_m", OPTIONAL, &R_VEHICLE_SPACING_M, 0, "m", "spacing to the next vehicle",
            AT(case_vehicle_type, length_m)),
 };
 static const field_spec moving_force_fields[] = {
-    VEHICLE_NUMBER("force_N", &R_ANY, "N", "force, positive downward", force_N),
-    NUMBER("length_m", OPTIONAL, &R_NONNEG, 0, "m", "spacing to the next vehicle",
+    VEHICLE_NUMBER("force_N", &R_FORCE_N, "N", "force, positive downward", force_N),
+    NUMBER("length_m", OPTIONAL, &R_VEHICLE_SPACING_M, 0, "m", "spacing to the next vehicle",
            AT(case_vehicle_type, length_m)),
 };
 static const map_spec vehicle_kind_specs[] = {SPEC(wagon_fields), SPEC(sprung_mass_fields),
@@ -306,12 +344,12 @@ static const map_spec consist_spec = SPEC(consist_fields);
 static const field_spec train_fields[] = {
     LIST("vehicle_types", REQUIRED, &vehicle_spec, "vehicle types"),
     LIST("consist", REQUIRED, &consist_spec, "consist {type, count}, front first"),
-    ONE_OF_NUMBER("speed_m_s", "speed_km_h", &R_POSITIVE, "m/s", "train speed",
+    ONE_OF_NUMBER("speed_m_s", "speed_km_h", &R_SPEED_M_S, "m/s", "train speed",
                   AT(case_train, speed_m_s)),
-    ONE_OF_NUMBER("speed_km_h", "speed_m_s", &R_POSITIVE, "km/h", "train speed", NO_DEST),
-    NUMBER("start_x_m", REQUIRED, &R_ANY, 0, "m", "x of the front wheel at t = 0",
+    ONE_OF_NUMBER("speed_km_h", "speed_m_s", &R_SPEED_KM_H, "km/h", "train speed", NO_DEST),
+    NUMBER("start_x_m", REQUIRED, &R_POSITION_M, 0, "m", "x of the front wheel at t = 0",
            AT(case_train, start_x_m)),
-    NUMBER("gravity_m_s2", OPTIONAL, &R_NONNEG, 9.81, "m/s^2", "gravitational acceleration",
+    NUMBER("gravity_m_s2", OPTIONAL, &R_GRAVITY_M_S2, 9.81, "m/s^2", "gravitational acceleration",
            AT(case_train, gravity_m_s2)),
 };
 static const map_spec train_spec = SPEC(train_fields);
@@ -321,20 +359,20 @@ static const field_spec irregularity_fields[] = {
     CHOICE("kind", REQUIRED, irregularity_kinds, "none, sine, psd or file"),
 };
 static const field_spec sine_fields[] = {
-    NUMBER("amplitude_m", REQUIRED, &R_ANY, 0, "m", "amplitude",
+    NUMBER("amplitude_m", REQUIRED, &R_AMPLITUDE_M, 0, "m", "amplitude",
            AT(case_irregularity, amplitude_m)),
-    NUMBER("wavelength_m", REQUIRED, &R_POSITIVE, 0, "m", "wavelength",
+    NUMBER("wavelength_m", REQUIRED, &R_WAVELENGTH_M, 0, "m", "wavelength",
            AT(case_irregularity, wavelength_m)),
     NUMBER("x0_m", OPTIONAL, &R_ANY, 0, "m", "start of the sine", AT(case_irregularity, x0_m)),
 };
 static const field_spec psd_fields[] = {
     CHOICE("spectrum", REQUIRED, spectra, "spectrum name"),
-    NUMBER("lambda_min_m", REQUIRED, &R_POSITIVE, 0, "m", "shortest wavelength",
+    NUMBER("lambda_min_m", REQUIRED, &R_WAVELENGTH_M, 0, "m", "shortest wavelength",
            AT(case_irregularity, lambda_min_m)),
-    NUMBER("lambda_max_m", REQUIRED, &R_POSITIVE, 0, "m", "longest wavelength",
+    NUMBER("lambda_max_m", REQUIRED, &R_WAVELENGTH_M, 0, "m", "longest wavelength",
            AT(case_irregularity, lambda_max_m)),
     INTEGER("seed", OPTIONAL, &R_SEED, 1, "random seed", NO_DEST),
-    NUMBER("ramp_m", OPTIONAL, &R_NONNEG, 10.0, "m", "fade-in over the first metres travelled",
+    NUMBER("ramp_m", OPTIONAL, &R_TRACK_LENGTH_M, 10.0, "m", "fade-in over the first metres travelled",
            AT(case_irregularity, ramp_m)),
 };
 static const field_spec file_fields[] = {
@@ -348,14 +386,14 @@ static const map_spec irregularity_spec = KINDED_SPEC(irregularity_fields,
 /* solver */
 static const field_spec solver_fields[] = {
     CHOICE("integrator", OPTIONAL, integrators, "newmark (default) or ida (the cross-check)"),
-    NUMBER("dt_s", REQUIRED, &R_POSITIVE, 0, "s", "time step", AT(case_solver, dt_s)),
+    NUMBER("dt_s", REQUIRED, &R_DT_S, 0, "s", "time step", AT(case_solver, dt_s)),
     NUMBER("beta", OPTIONAL, &R_BETA, 0.25, "", "Newmark beta",
            AT(case_solver, beta)),
     NUMBER("gamma", OPTIONAL, &R_GAMMA, 0.5, "", "Newmark gamma",
            AT(case_solver, gamma)),
-    ONE_OF_NUMBER("t_end_s", "past_bridge_m", &R_POSITIVE, "s", "end time",
+    ONE_OF_NUMBER("t_end_s", "past_bridge_m", &R_DURATION_S, "s", "end time",
                   AT(case_solver, t_end_s)),
-    ONE_OF_NUMBER("past_bridge_m", "t_end_s", &R_NONNEG, "m",
+    ONE_OF_NUMBER("past_bridge_m", "t_end_s", &R_DISTANCE_M, "m",
                   "distance of the last wheel past the girder end at the end",
                   AT(case_solver, past_bridge_m)),
     NUMBER("contact_window_m", OPTIONAL, &R_POSITIVE, 5.0, "m", "contact pattern reach",
@@ -713,7 +751,23 @@ static ttbi_status range_error(const loader *ld, int node, const char *path, con
                 integer ? "an integer" : "a number", limits, unit);
 }
 
-/* A finite number within the field's range. */
+static int plausible(double v, const range *r)
+{
+    return !(r->plausible_lo < r->plausible_hi) || (v >= r->plausible_lo && v <= r->plausible_hi);
+}
+
+static ttbi_status plausibility_error(const loader *ld, int node, const char *path,
+                                      const field_spec *f, const char *text)
+{
+    const range *r = f->range;
+    char unit[32] = "";
+    if (f->unit[0] != '\0') snprintf(unit, sizeof unit, " %s", f->unit);
+    return fail(ld, node, path, "%s%s is beyond any railway; expected a %s in [%g, %g]%s "
+                "(the plausibility bounds of cases/README.md)", text, unit, unit_noun(f->unit),
+                r->plausible_lo, r->plausible_hi, unit);
+}
+
+/* A finite number within the field's range and its plausibility bounds. */
 static ttbi_status read_number(const loader *ld, int node, const char *path, const field_spec *f,
                                double *out)
 {
@@ -725,6 +779,7 @@ static ttbi_status read_number(const loader *ld, int node, const char *path, con
     if (!isfinite(v))
         return fail(ld, node, path, "expected a finite number, got '%s' (too large)", s);
     if (!in_range(v, f->range)) return range_error(ld, node, path, f, s, 0);
+    if (!plausible(v, f->range)) return plausibility_error(ld, node, path, f, s);
     *out = v;
     return TTBI_OK;
 }
@@ -1386,6 +1441,20 @@ static ttbi_status read_references(const loader *ld, int list, ttbi_case *c)
 
 /* ---- the case ------------------------------------------------------------------------------ */
 
+/* In one step a wheel must not cross more than one element of what it runs on (the rail, or the
+ * girder without a track): the contact pattern and the load's shape functions assume it. */
+static ttbi_status check_step_length(const loader *ld, int root, const ttbi_case *c)
+{
+    const char *key = c->track.present ? "track.element_length_m" : "bridge.element_length_m";
+    double element_m = c->track.present ? c->track.element_length_m : c->bridge.element_length_m;
+    double step_m = c->train.speed_m_s * c->solver.dt_s;
+    if (step_m <= element_m) return TTBI_OK;
+    return fail(ld, value_of(ld, value_of(ld, root, "solver"), "dt_s"), "solver.dt_s",
+                "%g s moves a wheel %g m per step at %g m/s, more than one element (%s %g m); "
+                "expected dt_s <= %g s", c->solver.dt_s, step_m, c->train.speed_m_s, key,
+                element_m, element_m / c->train.speed_m_s);
+}
+
 static ttbi_status read_case(const loader *ld, ttbi_case *c)
 {
     int root = yaml_tree_root(&ld->tree), reference = value_of(ld, root, "reference");
@@ -1396,6 +1465,7 @@ static ttbi_status read_case(const loader *ld, ttbi_case *c)
     TRY(read_train(ld, value_of(ld, root, "train"), &c->train));
     TRY(read_irregularity(ld, value_of(ld, root, "irregularity"), &c->irregularity));
     TRY(read_solver(ld, value_of(ld, root, "solver"), &c->solver));
+    TRY(check_step_length(ld, root, c));
     TRY(read_outputs(ld, value_of(ld, root, "outputs"), c, &c->outputs));
     if (reference != 0) TRY(read_references(ld, reference, c));
     memcpy(c->bridge.name, c->name, sizeof c->name);
