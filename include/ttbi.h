@@ -58,6 +58,33 @@ TTBI_API ttbi_status ttbi_case_load(const char *path, const char *const *overrid
 TTBI_API void ttbi_case_free(ttbi_case *c);
 TTBI_API const char *ttbi_case_name(const ttbi_case *c);
 
+/* ---- size estimate and limits ------------------------------------------------------------- */
+
+/* The size of a case's run estimated from the case alone, before anything is allocated
+ * (estimate.c says how).  Counts are doubles so that absurd cases do not overflow. */
+typedef struct {
+    double n_dof_total, n_wheels;
+    double nnz_matrix;          /* nonzeros of the effective stiffness pattern */
+    double n_steps, duration_s;
+    double memory_bytes;        /* peak memory of ttbi_sim_create and the run (an upper bound) */
+    double dof_steps;           /* n_dof_total × n_steps: the work of the run */
+    double run_time_s;          /* dof_steps at this machine's measured cost per DOF-step */
+    double history_bytes;       /* size of history.csv */
+} ttbi_estimate;
+
+/* A run is refused beyond these. */
+typedef struct {
+    double max_memory_bytes;    /* default: half of the machine's physical memory */
+    double max_dof_steps;       /* default: 1e12 (about a day and a half) */
+} ttbi_limits;
+
+TTBI_API void ttbi_limits_default(ttbi_limits *out);
+TTBI_API void ttbi_case_estimate(const ttbi_case *c, ttbi_estimate *out);
+/* The estimate (into out, if not NULL) and TTBI_ERR_INPUT with a message naming it and the limit
+ * when it exceeds one.  ttbi_sim_create does not check limits: call this first. */
+TTBI_API ttbi_status ttbi_case_check_limits(const ttbi_case *c, const ttbi_limits *limits,
+                                            ttbi_estimate *out, ttbi_error *err);
+
 /* ---- simulations ---------------------------------------------------------------------------- */
 
 typedef struct ttbi_sim ttbi_sim;
@@ -95,12 +122,23 @@ typedef int (*ttbi_progress_fn)(void *user, double fraction);
 
 /* Run from static equilibrium to the end time; write DIR/history.csv and DIR/summary.yaml
  * (each written to a temporary name and renamed when complete).  dir must exist.
- * overrides_used are recorded in the summary (may be NULL when n is 0). */
+ * overrides_used are recorded in the summary (may be NULL when n is 0).  The progress callback
+ * is called after every step (IDA: every output); a nonzero return stops the run there with
+ * TTBI_ERR_CANCELLED.  A run that stops (cancelled, diverged, singular) keeps the history up to
+ * its last step and writes a summary with complete: false and the reason; only an output or
+ * memory failure leaves no summary. */
 TTBI_API ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
                                   size_t n_overrides, ttbi_progress_fn progress, void *user,
                                   ttbi_error *err);
 
 TTBI_API void ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out);
+/* The time of the last completed step (0 before the first). */
+TTBI_API double ttbi_sim_time_done(const ttbi_sim *sim);
+
+/* Resolution warnings of the case (the step or the rail mesh under-resolve the shortest
+ * irregularity wavelength); also printed by the CLI and kept in summary.yaml. */
+TTBI_API size_t ttbi_sim_warning_count(const ttbi_sim *sim);
+TTBI_API const char *ttbi_sim_warning(const ttbi_sim *sim, size_t i);
 
 /* Per-probe extremes of a finished run. */
 typedef struct {

@@ -5,6 +5,7 @@
 #include "output.h"
 
 #include <errno.h>
+#include <math.h>
 #include <string.h>
 
 #include "error.h"
@@ -22,15 +23,35 @@ ttbi_status output_open(output_file *o, const char *dir, const char *name, ttbi_
     return TTBI_OK;
 }
 
+/* Flush and close; 0 or the errno of the first failure (a failed write is retried by the flush,
+ * which fails again with the cause: ENOSPC, EFBIG, EIO). */
+static int flush_close(output_file *o)
+{
+    int cause = fflush(o->file) != 0 || ferror(o->file) ? (errno ? errno : EIO) : 0;
+    if (fclose(o->file) != 0 && cause == 0) cause = errno;
+    o->file = NULL;
+    return cause;
+}
+
 ttbi_status output_commit(output_file *o, ttbi_error *err)
 {
-    int failed = ferror(o->file) != 0;
-    failed |= fclose(o->file) != 0;
-    o->file = NULL;
-    if (!failed && rename(o->tmp_path, o->final_path) == 0) return TTBI_OK;
-    error_set(err, o->final_path, 0, 0, "cannot write: %s", strerror(errno));
+    errno = 0;
+    int cause = flush_close(o);
+    if (cause == 0 && rename(o->tmp_path, o->final_path) == 0) return TTBI_OK;
+    if (cause == 0) cause = errno;
+    error_set(err, o->final_path, 0, 0, "cannot write: %s (nothing is left under that name)",
+              strerror(cause));
     remove(o->tmp_path);
     return TTBI_ERR_IO;
+}
+
+void output_abandon(output_file *o, ttbi_error *err)
+{
+    errno = 0;
+    int cause = flush_close(o);
+    error_set(err, o->final_path, 0, 0, "cannot write: %s (nothing is left under that name)",
+              strerror(cause ? cause : EIO));
+    remove(o->tmp_path);
 }
 
 void output_discard(output_file *o)
@@ -63,6 +84,16 @@ static void write_yaml_string(FILE *f, const char *s)
         fputc(*s, f);
     }
     fputc('"', f);
+}
+
+static void write_string_list(FILE *f, const char *key, const char *const *items, size_t n)
+{
+    fprintf(f, "%s:%s", key, n == 0 ? " []" : "");
+    for (size_t i = 0; i < n; i++) {
+        fprintf(f, "\n  - ");
+        write_yaml_string(f, items[i]);
+    }
+    fputc('\n', f);
 }
 
 static void write_model(FILE *f, const ttbi_stats *st)
@@ -106,6 +137,7 @@ static void write_probes(FILE *f, const probe *p, int n)
     for (int i = 0; i < n; i++) {
         fprintf(f, "  %s:\n    column: %s\n    unit: \"%s\"\n", p[i].spec->name, p[i].column, p[i].unit);
         if (p[i].filter.active) fprintf(f, "    lowpass_Hz: %.6g\n", p[i].spec->lowpass_Hz);
+        if (!isfinite(p[i].max)) continue; /* a run stopped before its first sample */
         fprintf(f, "    max: %.9e\n    min: %.9e\n    abs_max: %.9e\n    t_abs_max_s: %.6f\n",
                 p[i].max, p[i].min, p[i].abs_max, p[i].t_abs_max_s);
     }
@@ -118,6 +150,7 @@ static void write_references(FILE *f, const summary_content *s)
     for (int i = 0; i < s->n_references; i++) {
         const case_reference *r = &s->references[i];
         const probe *p = &s->probes[r->probe];
+        if (!isfinite(p->abs_max)) continue;
         fprintf(f, "  - {probe: %s, unit: \"%s\", reference: %.9e, run: %.9e, difference_pct: %.3f,\n"
                    "     source: ", p->spec->name, p->unit, r->value, p->abs_max,
                 100.0 * (p->abs_max - r->value) / r->value);
@@ -136,13 +169,14 @@ ttbi_status summary_write(const char *dir, const summary_content *s, ttbi_error 
                "# (no self-weight); the train's static weight acts from t = 0.\n", TTBI_VERSION);
     fprintf(f, "case: ");
     write_yaml_string(f, s->case_name);
-    fprintf(f, "\noverrides:");
-    if (s->n_overrides == 0) fprintf(f, " []");
-    for (size_t i = 0; i < s->n_overrides; i++) {
-        fprintf(f, "\n  - ");
-        write_yaml_string(f, s->overrides[i]);
+    fprintf(f, "\ncomplete: %s\n", s->complete ? "true" : "false");
+    if (!s->complete) {
+        fprintf(f, "reason: ");
+        write_yaml_string(f, s->reason);
+        fprintf(f, "\nstopped_at_s: %.6f\n", s->t_stopped_s);
     }
-    fputc('\n', f);
+    write_string_list(f, "warnings", s->warnings, (size_t)s->n_warnings);
+    write_string_list(f, "overrides", s->overrides, s->n_overrides);
     write_model(f, s->stats);
     write_solver(f, s);
     write_probes(f, s->probes, s->n_probes);

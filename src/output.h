@@ -21,12 +21,19 @@ ttbi_status output_open(output_file *o, const char *dir, const char *name, ttbi_
 ttbi_status output_commit(output_file *o, ttbi_error *err);
 /* Close and remove the temporary file (a failed run). */
 void output_discard(output_file *o);
+/* The same for a file whose writing failed: err names it and the cause. */
+void output_abandon(output_file *o, ttbi_error *err);
 
 void history_write_header(FILE *f, const probe *p, int n_probes);
 void history_write_row(FILE *f, double t_s, const double *values, int n_probes);
 
 typedef struct {
     const char *case_name;
+    int complete;                 /* 0: the run stopped at t_stopped_s because of reason */
+    const char *reason;
+    double t_stopped_s;
+    const char *const *warnings;  /* resolution warnings */
+    int n_warnings;
     const char *const *overrides;
     size_t n_overrides;
     const ttbi_stats *stats;

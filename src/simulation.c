@@ -14,6 +14,7 @@
 #include "newmark.h"
 #include "output.h"
 #include "probes.h"
+#include "resolution.h"
 #include "simulation.h"
 #include "system.h"
 #include "system_ida.h"
@@ -29,6 +30,9 @@ struct ttbi_sim {
     probe probes[CASE_MAX_PROBES];
     double values[CASE_MAX_PROBES];
     ttbi_stats stats;
+    double t_done_s;                /* time of the last completed step */
+    char warnings[RESOLUTION_MAX_WARNINGS][RESOLUTION_WARNING_LEN];
+    int n_warnings;
 };
 
 static double now_s(void)
@@ -82,6 +86,7 @@ ttbi_status ttbi_sim_create(const ttbi_case *c, ttbi_sim **out, ttbi_error *err)
     model_stats(sim);
     sim->stats.min_rcond = INFINITY;
     sim->stats.integrator = c->solver.integrator == INTEGRATOR_IDA ? "ida" : "newmark";
+    sim->n_warnings = resolution_warnings(&sim->c, sim->warnings);
     *out = sim;
     return TTBI_OK;
 }
@@ -133,6 +138,19 @@ static ttbi_status solve_with_contacts(ttbi_sim *sim, double a0, double a1, int 
     }
 }
 
+/* A singular factorisation: say when, and which DOF has the first zero pivot. */
+static ttbi_status singular_at(ttbi_sim *sim, double t_s, ttbi_status st, ttbi_error *err)
+{
+    long col = (long)sim->sys.klu.common.singular_col;
+    if (st != TTBI_ERR_SOLVER || col < 0 || col >= (long)sim->sys.n) return st;
+    char what[160], cause[sizeof err->message];
+    system_describe_dof(&sim->sys, (idx_t)col, what, sizeof what);
+    snprintf(cause, sizeof cause, "%s", err->message);
+    error_set(err, NULL, 0, 0, "singular at t = %.6f s, first zero pivot at %s: %.700s", t_s,
+              what, cause);
+    return st;
+}
+
 static ttbi_status check_finite(ttbi_sim *sim, double t_s, ttbi_error *err)
 {
     for (idx_t i = 0; i < sim->sys.n; i++) {
@@ -150,7 +168,7 @@ static ttbi_status check_finite(ttbi_sim *sim, double t_s, ttbi_error *err)
 ttbi_status sim_static_equilibrium(ttbi_sim *sim, ttbi_error *err)
 {
     system_move_wheels(&sim->sys, 0.0);
-    ttbi_status st = solve_with_contacts(sim, 0.0, 0.0, 0, err);
+    ttbi_status st = singular_at(sim, 0.0, solve_with_contacts(sim, 0.0, 0.0, 0, err), err);
     if (st == TTBI_OK) st = check_finite(sim, 0.0, err);
     if (st != TTBI_OK) return st;
     memcpy(sim->x, sim->x_new, (size_t)sim->sys.n * sizeof *sim->x);
@@ -180,7 +198,7 @@ ttbi_status sim_newmark_step(ttbi_sim *sim, double t1_s, ttbi_error *err)
     double t0 = now_s();
     newmark_history_product(nm, &s->P0, s->M0x, s->C0x, sim->x, sim->v, sim->a, sim->Mu);
     sim->stats.time_refill_s += now_s() - t0;
-    ttbi_status st = solve_with_contacts(sim, nm->a0, nm->a1, 1, err);
+    ttbi_status st = singular_at(sim, t1_s, solve_with_contacts(sim, nm->a0, nm->a1, 1, err), err);
     if (st == TTBI_OK) st = check_finite(sim, t1_s, err);
     if (st != TTBI_OK) return st;
     newmark_advance(nm, (long)s->n, sim->x_new, sim->x, sim->v, sim->a);
@@ -217,7 +235,7 @@ typedef struct {
     FILE *history;
     ttbi_progress_fn progress;
     void *user;
-    long n_outputs, report_every;
+    long n_outputs;
 } ida_output_context;
 
 static int ida_output(void *user, double t_s, const double *x, const double *v, const double *a)
@@ -234,8 +252,9 @@ static int ida_output(void *user, double t_s, const double *x, const double *v, 
     sim->stats.time_output_s += now_s() - t0;
     count_contact_losses(sim);
     o->n_outputs++;
+    sim->t_done_s = t_s;
     double fraction = sim->sys.t_end_s > 0 ? t_s / sim->sys.t_end_s : 1.0;
-    return o->progress && o->n_outputs % o->report_every == 0 && o->progress(o->user, fraction);
+    return o->progress && o->progress(o->user, fraction);
 }
 
 static ttbi_status integrate_ida(ttbi_sim *sim, FILE *history, ttbi_progress_fn progress,
@@ -245,8 +264,7 @@ static ttbi_status integrate_ida(ttbi_sim *sim, FILE *history, ttbi_progress_fn 
     if (st != TTBI_OK) return st;
     const case_solver *cs = &sim->c.solver;
     const double output_dt = cs->dt_s * sim->c.outputs.every;
-    ida_output_context out = {.sim = sim, .history = history, .progress = progress, .user = user,
-                              .report_every = sim->sys.n_steps > 1000 ? sim->sys.n_steps / 1000 : 1};
+    ida_output_context out = {.sim = sim, .history = history, .progress = progress, .user = user};
     system_ida_context context = {.err = err};
     ida_model model;
     st = system_ida_model(&sim->sys, cs->atol_rail / cs->atol, &context, &model, err);
@@ -263,7 +281,7 @@ static ttbi_status integrate_ida(ttbi_sim *sim, FILE *history, ttbi_progress_fn 
     ts->n_ida_jacobians = is.n_jacobians;
     ts->n_ida_roots = is.n_roots_found;
     ts->n_ida_reinits = is.n_reinits;
-    ts->n_steps_done = st == TTBI_OK ? sim->sys.n_steps : 0;
+    ts->n_steps_done = st == TTBI_OK ? sim->sys.n_steps : out.n_outputs > 0 ? out.n_outputs - 1 : 0;
     return st;
 }
 
@@ -275,19 +293,52 @@ static ttbi_status integrate(ttbi_sim *sim, FILE *history, ttbi_progress_fn prog
     if (st != TTBI_OK) return st;
     sample_probes(sim, 0.0, history);
     const long n_steps = sim->sys.n_steps;
-    const long report_every = n_steps > 1000 ? n_steps / 1000 : 1;
     for (long k = 1; k <= n_steps; k++) {
         double t1 = (double)k * sim->c.solver.dt_s;
         if ((st = sim_newmark_step(sim, t1, err)) != TTBI_OK) return st;
         sim->stats.n_steps_done = k;
+        sim->t_done_s = t1;
         if (k % sim->c.outputs.every == 0 || k == n_steps) sample_probes(sim, t1, history);
-        if (progress && (k % report_every == 0 || k == n_steps) &&
-            progress(user, (double)k / (double)n_steps)) {
+        if (ferror(history)) return TTBI_ERR_IO; /* a full disk: stop now (finish_outputs) */
+        if (progress && progress(user, (double)k / (double)n_steps)) { /* every step: a signal
+                                                                          stops at its end */
             error_set(err, NULL, 0, 0, "cancelled at t = %.6f s", t1);
             return TTBI_ERR_CANCELLED;
         }
     }
     return TTBI_OK;
+}
+
+/* The files of a finished or stopped run: the history so far, the irregularity and the summary,
+ * which says complete: false and why when the run stopped (status st, message in err).  A run
+ * that failed writing its files is not summarised (there may be no room for it). */
+static ttbi_status finish_outputs(ttbi_sim *sim, const char *dir, output_file *history,
+                                  ttbi_status st, const char *const *overrides_used,
+                                  size_t n_overrides, ttbi_error *err)
+{
+    if (st == TTBI_ERR_IO) output_abandon(history, err);
+    if (st == TTBI_ERR_NOMEM) output_discard(history);
+    if (st == TTBI_ERR_IO || st == TTBI_ERR_NOMEM) return st;
+    ttbi_error out_err;
+    ttbi_error *e = st == TTBI_OK ? err : &out_err; /* a stopped run keeps its first message */
+    const char *warnings[RESOLUTION_MAX_WARNINGS];
+    for (int i = 0; i < sim->n_warnings; i++) warnings[i] = sim->warnings[i];
+    summary_content sc = {.case_name = sim->c.name, .complete = st == TTBI_OK,
+                          .reason = st == TTBI_ERR_CANCELLED ? "interrupted" : err->message,
+                          .t_stopped_s = sim->t_done_s, .warnings = warnings,
+                          .n_warnings = sim->n_warnings, .overrides = overrides_used,
+                          .n_overrides = n_overrides, .stats = &sim->stats,
+                          .probes = sim->probes, .n_probes = sim->c.outputs.n_probes,
+                          .dt_s = sim->c.solver.dt_s, .t_end_s = sim->sys.t_end_s,
+                          .output_every = sim->c.outputs.every,
+                          .references = sim->c.references, .n_references = sim->c.n_references};
+    ttbi_status out = output_commit(history, e);
+    if (out == TTBI_OK) out = irregularity_write_files(&sim->sys, dir, e);
+    if (out == TTBI_OK) out = summary_write(dir, &sc, e);
+    if (out != TTBI_OK && st != TTBI_OK) /* both: the run's message, then the file's */
+        snprintf(err->message + strlen(err->message), sizeof err->message - strlen(err->message),
+                 "; and %s: %s", out_err.file, out_err.message);
+    return st != TTBI_OK ? st : out;
 }
 
 ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
@@ -303,19 +354,7 @@ ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *over
     st = integrate(sim, history.file, progress, user, err);
     solver_stats(sim);
     sim->stats.wall_time_s = now_s() - t_start;
-    if (st != TTBI_OK) {
-        output_discard(&history);
-        return st;
-    }
-    if ((st = output_commit(&history, err)) != TTBI_OK) return st;
-    if ((st = irregularity_write_files(&sim->sys, dir, err)) != TTBI_OK) return st;
-    summary_content sc = {.case_name = sim->c.name, .overrides = overrides_used,
-                          .n_overrides = n_overrides, .stats = &sim->stats,
-                          .probes = sim->probes, .n_probes = sim->c.outputs.n_probes,
-                          .dt_s = sim->c.solver.dt_s, .t_end_s = sim->sys.t_end_s,
-                          .output_every = sim->c.outputs.every,
-                          .references = sim->c.references, .n_references = sim->c.n_references};
-    return summary_write(dir, &sc, err);
+    return finish_outputs(sim, dir, &history, st, overrides_used, n_overrides, err);
 }
 
 void ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out)
@@ -339,6 +378,21 @@ ttbi_status ttbi_sim_probe_result(const ttbi_sim *sim, size_t i, ttbi_probe_resu
     out->abs_max = p->abs_max;
     out->t_abs_max_s = p->t_abs_max_s;
     return TTBI_OK;
+}
+
+size_t ttbi_sim_warning_count(const ttbi_sim *sim)
+{
+    return (size_t)sim->n_warnings;
+}
+
+const char *ttbi_sim_warning(const ttbi_sim *sim, size_t i)
+{
+    return i < (size_t)sim->n_warnings ? sim->warnings[i] : NULL;
+}
+
+double ttbi_sim_time_done(const ttbi_sim *sim)
+{
+    return sim->t_done_s;
 }
 
 coupled_system *sim_system(ttbi_sim *sim)
