@@ -12,6 +12,18 @@ enum { EXIT_OK = 0, EXIT_RUN_FAILED = 1, EXIT_BAD_INPUT = 2 };
 /* Terminal report of a finished (or failed) run: model, solver statistics, probe extremes. */
 void cli_report_model(const ttbi_stats *st);
 void cli_report_run(const ttbi_sim *sim);
+/* The size estimate of `ttbi check` beside the limits; the resolution warnings of a case. */
+void cli_report_estimate(const ttbi_estimate *e, const ttbi_limits *limits);
+void cli_report_warnings(const ttbi_sim *sim);
+/* One message for a run that stopped (status st) at t_done_s: the cause, and what it left in dir. */
+void cli_print_stopped(const ttbi_error *err, ttbi_status st, const char *dir, double t_done_s);
+
+/* mkdir -p; fails (errno ENOTDIR) if the path exists and is not a directory (cli_outdir.c). */
+int cli_make_directory(const char *path);
+/* The output directory of a run: refused (exit 2) if it holds the results of another case or
+ * other overrides and force is 0; created (exit 1 if it cannot be).  An exit code. */
+int cli_prepare_output_dir(const char *dir, const char *case_name, const char *const *sets,
+                           size_t n_sets, int force);
 
 /* Progress on stderr: a live bar on a TTY, a plain line every 10 % otherwise. */
 typedef struct {
@@ -32,7 +44,7 @@ typedef struct {
     double disp_pct, other_pct, rms_pct;
 } crosscheck_tolerances;
 int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets, const char *dir,
-                   const crosscheck_tolerances *tol, int (*make_dir)(const char *));
+                   const crosscheck_tolerances *tol, const ttbi_limits *limits);
 
 /* SIGINT / SIGTERM: the handler records the signal, the run stops at the end of its step
  * (cli_signals.c).  cli_signal_received() is the signal number, 0 if none; the exit code of an

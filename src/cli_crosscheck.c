@@ -3,6 +3,7 @@
  * SUNDIALS IDA (issue 5); per probe the peak of each, the difference of the peaks and the RMS
  * difference of the histories relative to the peak.  Exit 1 if a tolerance is exceeded.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -113,11 +114,12 @@ static int run_one(const char *case_path, const char *const *sets, size_t n_sets
     else ttbi_sim_stats(sim, stats);
     ttbi_sim_free(sim);
     ttbi_case_free(c);
-    return cli_exit_code(st);
+    return st == TTBI_ERR_CANCELLED && cli_signal_received() ? cli_signal_exit_code()
+                                                              : cli_exit_code(st);
 }
 
 int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets, const char *dir,
-                   const crosscheck_tolerances *tol, int (*make_dir)(const char *))
+                   const crosscheck_tolerances *tol, const ttbi_limits *limits)
 {
     char dir_newmark[1024], dir_ida[1024], path_a[1100], path_b[1100];
     snprintf(dir_newmark, sizeof dir_newmark, "%s/newmark", dir);
@@ -125,15 +127,18 @@ int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets
     ttbi_case *probe_load;
     ttbi_error err;
     ttbi_status st = ttbi_case_load(case_path, sets, n_sets, &probe_load, &err);
+    if (st == TTBI_OK) st = ttbi_case_check_limits(probe_load, limits, NULL, &err);
+    ttbi_case_free(probe_load);
     if (st != TTBI_OK) { /* bad input: nothing written */
         cli_print_error(&err);
         return cli_exit_code(st);
     }
-    ttbi_case_free(probe_load);
-    if (make_dir(dir_newmark) != 0 || make_dir(dir_ida) != 0) {
-        fprintf(stderr, "ttbi: cannot create %s/newmark and %s/ida\n", dir, dir);
+    if (cli_make_directory(dir_newmark) != 0 || cli_make_directory(dir_ida) != 0) {
+        fprintf(stderr, "ttbi: cannot create %s/newmark and %s/ida: %s\n", dir, dir,
+                strerror(errno));
         return EXIT_RUN_FAILED;
     }
+    cli_signals_install();
     ttbi_stats s_newmark, s_ida;
     int code = run_one(case_path, sets, n_sets, "newmark", dir_newmark, &s_newmark);
     if (code == EXIT_OK) code = run_one(case_path, sets, n_sets, "ida", dir_ida, &s_ida);

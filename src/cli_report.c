@@ -1,7 +1,9 @@
 /*
- * cli_report.c — the terminal report of a run and the progress display.
+ * cli_report.c — the terminal report of a run, of a case's size estimate and of a stopped run, and
+ * the progress display (which also tells the library to stop after a SIGINT or SIGTERM).
  */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
@@ -17,6 +19,40 @@ void cli_report_model(const ttbi_stats *st)
     printf("  vehicles        %ld (%ld wheels)\n", st->n_vehicles, st->n_wheels);
     printf("  matrix          %ld nonzeros\n", st->nnz_matrix);
     printf("  steps           %ld\n", st->n_steps_planned);
+}
+
+void cli_report_estimate(const ttbi_estimate *e, const ttbi_limits *limits)
+{
+    printf("estimate (before building the model)\n");
+    printf("  DOFs            %.4g (%.4g wheels), about %.4g nonzeros\n", e->n_dof_total,
+           e->n_wheels, e->nnz_matrix);
+    printf("  memory          %.3g MB (limit %.3g MB, --max-memory)\n", e->memory_bytes / 1e6,
+           limits->max_memory_bytes / 1e6);
+    printf("  steps           %.4g over %.4g s; %.3g DOF-steps (limit %.3g, --max-dof-steps)\n",
+           e->n_steps, e->duration_s, e->dof_steps, limits->max_dof_steps);
+    printf("  run time        about %.3g s; history.csv about %.3g MB\n", e->run_time_s,
+           e->history_bytes / 1e6);
+}
+
+void cli_report_warnings(const ttbi_sim *sim)
+{
+    for (size_t i = 0; i < ttbi_sim_warning_count(sim); i++)
+        printf("WARNING: %s\n", ttbi_sim_warning(sim, i));
+}
+
+void cli_print_stopped(const ttbi_error *err, ttbi_status st, const char *dir, double t_done_s)
+{
+    char buf[2048];
+    int signo = st == TTBI_ERR_CANCELLED ? cli_signal_received() : 0;
+    if (signo) snprintf(buf, sizeof buf, "interrupted by %s at t = %.6f s",
+                        signo == SIGINT ? "SIGINT" : signo == SIGTERM ? "SIGTERM" : "a signal",
+                        t_done_s);
+    else ttbi_error_format(err, buf, sizeof buf);
+    if (st == TTBI_ERR_IO || st == TTBI_ERR_NOMEM)
+        fprintf(stderr, "ttbi: %s\n", buf);
+    else
+        fprintf(stderr, "ttbi: %s (stopped: %s/history.csv holds the steps to t = %.6f s, "
+                "%s/summary.yaml says complete: false)\n", buf, dir, t_done_s, dir);
 }
 
 static void report_solver(const ttbi_stats *st)
@@ -105,6 +141,7 @@ int cli_progress_update(void *user, double fraction)
 {
     cli_progress *p = user;
     int percent = (int)floor(100.0 * fraction);
+    if (cli_signal_received()) return 1; /* stop at the end of this step */
     if (p->tty) {
         if (percent == p->last_percent) return 0;
         p->last_percent = percent;

@@ -1,9 +1,11 @@
 /*
  * main.c — `ttbi run | check | modes`, --help, --version.  Parses the command line, loads the
- * case (with --set overrides) before touching any output directory, and maps library statuses to
- * exit codes (cli.h).
+ * case (with --set overrides) and checks its size against the limits (--max-memory,
+ * --max-dof-steps) before touching any output directory, and maps library statuses to exit codes
+ * (cli.h).
  */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,12 +21,14 @@ typedef struct {
     size_t n_sets;
     long n_modes;
     crosscheck_tolerances tol;
+    ttbi_limits limits;
+    int force;
 } cli_args;
 
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: ttbi run CASE.yaml -o DIR [--set key.path=value]...\n"
+            "usage: ttbi run CASE.yaml -o DIR [--force] [--set key.path=value]...\n"
             "       ttbi check CASE.yaml [--set key.path=value]...\n"
             "       ttbi modes CASE.yaml [-n N] [-o DIR] [--set key.path=value]...\n"
             "       ttbi irregularity CASE.yaml -o DIR [--set key.path=value]...\n"
@@ -34,8 +38,10 @@ static void usage(FILE *f)
             "       ttbi --help | --version\n"
             "\n"
             "  run     integrate the coupled train-track-bridge system; writes DIR/history.csv\n"
-            "          and DIR/summary.yaml and prints a report\n"
-            "  check   validate the case and print the model size; writes nothing\n"
+            "          and DIR/summary.yaml and prints a report.  A DIR holding the results of\n"
+            "          another case or other overrides is refused unless --force\n"
+            "  check   validate the case, print the size estimate and the model size; writes\n"
+            "          nothing\n"
             "  modes   the bridge's first N (default 10) natural frequencies in Hz; with -o,\n"
             "          DIR/mode_shapes.csv\n"
             "  irregularity  the track irregularity the run uses: DIR/irregularity.csv and, for a\n"
@@ -46,8 +52,30 @@ static void usage(FILE *f)
             "          peaks, 3 %% for other peaks, 2 %% RMS)\n"
             "  plot    render the gnuplot scripts of plots/ to PNG files in DIR (a run's output)\n"
             "\n"
-            "exit status: 0 success, 1 the run failed, 2 bad input or usage\n"
+            "  run, check, crosscheck: --max-memory BYTES (suffix K, M, G, T: powers of 1000;\n"
+            "          default half the physical memory) and --max-dof-steps N (default 1e12)\n"
+            "          refuse a case whose estimated size exceeds them\n"
+            "\n"
+            "exit status: 0 success, 1 the run failed, 2 bad input or usage,\n"
+            "             130 / 143 interrupted by SIGINT / SIGTERM (partial results kept)\n"
             "case format: cases/README.md\n");
+}
+
+/* "8G", "500M", "1e9": a positive amount (K, M, G, T are powers of 1000). */
+static int parse_amount(const char *opt, const char *text, double *out)
+{
+    static const char suffixes[] = "KMGT";
+    char *end;
+    double v = strtod(text, &end);
+    const char *s = *end ? strchr(suffixes, *end) : NULL;
+    if (s != NULL && end[1] == '\0') v *= pow(1e3, (double)(s - suffixes + 1));
+    if ((*end && (s == NULL || end[1] != '\0')) || !(v > 0) || !isfinite(v)) {
+        fprintf(stderr, "ttbi: %s expects a positive number (suffix K, M, G or T allowed), got "
+                "'%s'\n", opt, text);
+        return -1;
+    }
+    *out = v;
+    return 0;
 }
 
 static int parse_args(int argc, char **argv, cli_args *a)
@@ -55,6 +83,7 @@ static int parse_args(int argc, char **argv, cli_args *a)
     memset(a, 0, sizeof *a);
     a->n_modes = 10;
     a->tol = (crosscheck_tolerances){0.5, 3.0, 2.0};
+    ttbi_limits_default(&a->limits);
     if (argc < 2) return -1;
     a->command = argv[1];
     for (int i = 2; i < argc; i++) {
@@ -63,12 +92,18 @@ static int parse_args(int argc, char **argv, cli_args *a)
                       : !strcmp(arg, "--peak-pct")    ? &a->tol.other_pct
                       : !strcmp(arg, "--rms-pct")     ? &a->tol.rms_pct
                                                       : NULL;
-        if ((!strcmp(arg, "-o") || !strcmp(arg, "--set") || !strcmp(arg, "-n") || pct) &&
+        double *limit = !strcmp(arg, "--max-memory")    ? &a->limits.max_memory_bytes
+                        : !strcmp(arg, "--max-dof-steps") ? &a->limits.max_dof_steps
+                                                          : NULL;
+        if ((!strcmp(arg, "-o") || !strcmp(arg, "--set") || !strcmp(arg, "-n") || pct || limit) &&
             i + 1 >= argc) {
             fprintf(stderr, "ttbi: %s needs a value\n", arg);
             return -1;
         }
-        if (pct) {
+        if (limit) {
+            if (parse_amount(arg, argv[++i], limit) != 0) return -1;
+        } else if (!strcmp(arg, "--force")) a->force = 1;
+        else if (pct) {
             char *end;
             *pct = strtod(argv[++i], &end);
             if (*end || !(*pct >= 0)) {
@@ -105,21 +140,6 @@ static int parse_args(int argc, char **argv, cli_args *a)
     return 0;
 }
 
-/* mkdir -p */
-static int make_directory(const char *path)
-{
-    char buf[1024];
-    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf) return -1;
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/') continue;
-        *p = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
-        *p = '/';
-    }
-    if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
-    return 0;
-}
-
 static int load(const cli_args *a, ttbi_case **c)
 {
     ttbi_error err;
@@ -131,23 +151,69 @@ static int load(const cli_args *a, ttbi_case **c)
     return EXIT_OK;
 }
 
+/* Load the case and refuse it beyond the size limits (the estimate into est). */
+static int load_within_limits(const cli_args *a, ttbi_case **c, ttbi_estimate *est)
+{
+    int code = load(a, c);
+    if (code != EXIT_OK) return code;
+    ttbi_error err;
+    if (ttbi_case_check_limits(*c, &a->limits, est, &err) == TTBI_OK) return EXIT_OK;
+    cli_print_error(&err);
+    ttbi_case_free(*c);
+    *c = NULL;
+    return EXIT_BAD_INPUT;
+}
+
 static int command_check(const cli_args *a)
 {
     ttbi_case *c;
+    ttbi_estimate est;
     int code = load(a, &c);
     if (code != EXIT_OK) return code;
-    ttbi_sim *sim;
     ttbi_error err;
-    ttbi_status st = ttbi_sim_create(c, &sim, &err);
-    if (st == TTBI_OK) {
+    ttbi_status st = ttbi_case_check_limits(c, &a->limits, &est, &err);
+    cli_report_estimate(&est, &a->limits);
+    if (st != TTBI_OK) {
+        cli_print_error(&err);
+        ttbi_case_free(c);
+        return EXIT_BAD_INPUT;
+    }
+    ttbi_sim *sim;
+    if ((st = ttbi_sim_create(c, &sim, &err)) == TTBI_OK) {
         ttbi_stats s;
         ttbi_sim_stats(sim, &s);
         printf("case %s: valid\n", ttbi_case_name(c));
         cli_report_model(&s);
+        cli_report_warnings(sim);
         ttbi_sim_free(sim);
     } else cli_print_error(&err);
     ttbi_case_free(c);
     return cli_exit_code(st);
+}
+
+/* The run itself, into an existing directory: a report when it completes; one message when it
+ * stops (the partial results stay, their summary.yaml says complete: false). */
+static int run_into(const cli_args *a, const ttbi_case *c, ttbi_sim *sim)
+{
+    ttbi_error err;
+    printf("case %s%s", ttbi_case_name(c), a->n_sets ? " with" : "");
+    for (size_t i = 0; i < a->n_sets; i++) printf(" --set %s", a->sets[i]);
+    printf("\n");
+    cli_report_warnings(sim);
+    cli_progress prog;
+    cli_progress_init(&prog);
+    cli_signals_install();
+    ttbi_status st = ttbi_sim_run(sim, a->out_dir, a->sets, a->n_sets, cli_progress_update, &prog,
+                                  &err);
+    cli_progress_finish(&prog);
+    if (st == TTBI_OK) {
+        cli_report_run(sim);
+        printf("wrote %s/history.csv and %s/summary.yaml\n", a->out_dir, a->out_dir);
+        return EXIT_OK;
+    }
+    cli_print_stopped(&err, st, a->out_dir, ttbi_sim_time_done(sim));
+    return st == TTBI_ERR_CANCELLED && cli_signal_received() ? cli_signal_exit_code()
+                                                              : cli_exit_code(st);
 }
 
 static int command_run(const cli_args *a)
@@ -157,29 +223,18 @@ static int command_run(const cli_args *a)
         return EXIT_BAD_INPUT;
     }
     ttbi_case *c;
-    int code = load(a, &c);
+    ttbi_estimate est;
+    int code = load_within_limits(a, &c, &est);
     if (code != EXIT_OK) return code;
     ttbi_sim *sim = NULL;
     ttbi_error err;
     ttbi_status st = ttbi_sim_create(c, &sim, &err);
-    if (st == TTBI_OK && make_directory(a->out_dir) != 0) {
-        fprintf(stderr, "ttbi: cannot create directory '%s': %s\n", a->out_dir, strerror(errno));
-        st = TTBI_ERR_IO;
-    } else if (st == TTBI_OK) {
-        printf("case %s%s", ttbi_case_name(c), a->n_sets ? " with" : "");
-        for (size_t i = 0; i < a->n_sets; i++) printf(" --set %s", a->sets[i]);
-        printf("\n");
-        cli_progress prog;
-        cli_progress_init(&prog);
-        st = ttbi_sim_run(sim, a->out_dir, a->sets, a->n_sets, cli_progress_update, &prog, &err);
-        cli_progress_finish(&prog);
-        cli_report_run(sim);
-        if (st == TTBI_OK) printf("wrote %s/history.csv and %s/summary.yaml\n", a->out_dir, a->out_dir);
-        else cli_print_error(&err);
-    } else cli_print_error(&err);
+    if (st != TTBI_OK) cli_print_error(&err);
+    else code = cli_prepare_output_dir(a->out_dir, ttbi_case_name(c), a->sets, a->n_sets, a->force);
+    if (st == TTBI_OK && code == EXIT_OK) code = run_into(a, c, sim);
     ttbi_sim_free(sim);
     ttbi_case_free(c);
-    return cli_exit_code(st);
+    return st != TTBI_OK ? cli_exit_code(st) : code;
 }
 
 static int command_irregularity(const cli_args *a)
@@ -193,7 +248,7 @@ static int command_irregularity(const cli_args *a)
     if (code != EXIT_OK) return code;
     ttbi_error err;
     ttbi_status st = TTBI_ERR_IO;
-    if (make_directory(a->out_dir) != 0)
+    if (cli_make_directory(a->out_dir) != 0)
         fprintf(stderr, "ttbi: cannot create directory '%s': %s\n", a->out_dir, strerror(errno));
     else if ((st = ttbi_irregularity_write(c, a->out_dir, &err)) != TTBI_OK) cli_print_error(&err);
     else printf("wrote the irregularity files to %s\n", a->out_dir);
@@ -211,7 +266,7 @@ static int command_modes(const cli_args *a)
     size_t n = 0;
     ttbi_error err;
     ttbi_status st = TTBI_ERR_NOMEM;
-    if (a->out_dir && make_directory(a->out_dir) != 0) {
+    if (a->out_dir && cli_make_directory(a->out_dir) != 0) {
         fprintf(stderr, "ttbi: cannot create directory '%s': %s\n", a->out_dir, strerror(errno));
         st = TTBI_ERR_IO;
     } else if (f && vertical) {
@@ -261,7 +316,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "ttbi: crosscheck needs -o DIR\n");
             return EXIT_BAD_INPUT;
         }
-        return cli_crosscheck(a.case_path, a.sets, a.n_sets, a.out_dir, &a.tol, make_directory);
+        return cli_crosscheck(a.case_path, a.sets, a.n_sets, a.out_dir, &a.tol, &a.limits);
     }
     fprintf(stderr, "ttbi: unknown command '%s'\n", a.command);
     usage(stderr);
