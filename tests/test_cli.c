@@ -1,7 +1,7 @@
 /*
  * test_cli.c — the command line as a script sees it (issue 2, checks 8 and 10; issue 3, check 7):
- * bad input exits 2 with FILE:LINE:COLUMN and writes nothing; a diverging run exits 1 and leaves
- * no history or summary; a good run exits 0 and leaves no temporary file; the plot command
+ * bad input exits 2 with FILE:LINE:COLUMN and writes nothing; a diverging run exits 1 and keeps
+ * its partial history and a summary saying complete: false (issue 9); a good run exits 0 and leaves no temporary file; the plot command
  * renders valid PNG files.
  */
 #include <stdio.h>
@@ -182,7 +182,10 @@ static void test_missing_gnuplot_is_a_message(void **state)
     assert_non_null(strstr(err, "gnuplot not found"));
 }
 
-static void test_diverging_run_exits_1_without_outputs(void **state)
+/* Issue 9 reversed issue 2's rule "a diverged run leaves no history or summary": the history up
+ * to the last good step is kept and summary.yaml says complete: false with the reason
+ * (tests/test_run_faults.c checks their content). */
+static void test_diverging_run_exits_1_with_partial_outputs(void **state)
 {
     (void)state;
     /* β = 0.05 with γ = 0.5 is only conditionally stable; dt = 5 ms is far beyond its limit for
@@ -193,8 +196,8 @@ static void test_diverging_run_exits_1_without_outputs(void **state)
                                 "--set solver.dt_s=0.005", dir);
     assert_int_equal(ttbi(args, err, sizeof err), 1);
     assert_non_null(strstr(err, "diverged at t ="));
-    assert_false(exists(dir, "history.csv"));
-    assert_false(exists(dir, "summary.yaml"));
+    assert_true(exists(dir, "history.csv"));
+    assert_true(exists(dir, "summary.yaml"));
     assert_false(exists(dir, ".history.csv.tmp"));
 }
 
@@ -206,7 +209,7 @@ int main(void)
         cmocka_unit_test(test_good_run_and_plots),
         cmocka_unit_test(test_every_figure_on_a_short_yellow_river_run),
         cmocka_unit_test(test_missing_gnuplot_is_a_message),
-        cmocka_unit_test(test_diverging_run_exits_1_without_outputs),
+        cmocka_unit_test(test_diverging_run_exits_1_with_partial_outputs),
     };
     return cmocka_run_group_tests_name("cli", tests, setup, teardown);
 }

@@ -1,0 +1,58 @@
+/*
+ * cli_run.c — running build/ttbi from a test (cli_run.h).
+ */
+#include "cli_run.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+/* Run with the redirections given (%s: the capture file). */
+static int run_captured(const char *args, const char *redirect, char *buf, size_t n)
+{
+    char cmd[2048], path[] = "/tmp/ttbi_cli_err_XXXXXX", tail[128];
+    int fd = mkstemp(path);
+    if (fd < 0) return -1;
+    close(fd);
+    snprintf(tail, sizeof tail, redirect, path);
+    snprintf(cmd, sizeof cmd, "./build/ttbi %s %s", args, tail);
+    int status = system(cmd);
+    if (cli_read_file(path, buf, n) != 0 && n > 0) buf[0] = '\0';
+    remove(path);
+    if (status == -1) return -1;
+    if (WIFEXITED(status)) return WEXITSTATUS(status);
+    return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+}
+
+int cli_run(const char *args, char *err, size_t n)
+{
+    return run_captured(args, ">/dev/null 2>'%s'", err, n);
+}
+
+int cli_run_output(const char *args, char *out, size_t n)
+{
+    return run_captured(args, ">'%s' 2>&1", out, n);
+}
+
+int cli_read_file(const char *path, char *buf, size_t n)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL || n == 0) {
+        if (f) fclose(f);
+        return -1;
+    }
+    size_t got = fread(buf, 1, n - 1, f);
+    buf[got] = '\0';
+    fclose(f);
+    return 0;
+}
+
+int cli_file_exists(const char *dir, const char *name)
+{
+    char path[1200];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    return stat(path, &st) == 0;
+}

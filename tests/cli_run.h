@@ -1,0 +1,19 @@
+/*
+ * cli_run.h — running build/ttbi from a test as a script would: the exit status, stderr captured.
+ */
+#ifndef TTBI_CLI_RUN_H
+#define TTBI_CLI_RUN_H
+
+#include <stddef.h>
+
+/* Run `./build/ttbi ARGS` (stdout discarded), stderr into err (size n, NUL-terminated); the exit
+ * status, or 128 + the signal that ended it, or -1. */
+int cli_run(const char *args, char *err, size_t n);
+/* The same, stdout and stderr both into out. */
+int cli_run_output(const char *args, char *out, size_t n);
+/* The whole of a text file into buf (size n, NUL-terminated); 0, or -1 if it cannot be read. */
+int cli_read_file(const char *path, char *buf, size_t n);
+/* Does DIR/NAME exist? */
+int cli_file_exists(const char *dir, const char *name);
+
+#endif
