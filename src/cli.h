@@ -46,6 +46,10 @@ typedef struct {
 int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets, const char *dir,
                    const crosscheck_tolerances *tol, const ttbi_limits *limits);
 
+/* Low-pass x[0], x[stride], … (n samples every dt_s) at fc_Hz, forward and backward (zero phase;
+ * cli_lowpass.c).  Unchanged if fc_Hz is not below the Nyquist frequency. */
+void cli_lowpass_zero_phase(double *x, long n, long stride, double fc_Hz, double dt_s);
+
 /* SIGINT / SIGTERM: the handler records the signal, the run stops at the end of its step
  * (cli_signals.c).  cli_signal_received() is the signal number, 0 if none; the exit code of an
  * interrupted command is 128 + that number (130 for SIGINT, 143 for SIGTERM). */

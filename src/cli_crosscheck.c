@@ -2,6 +2,15 @@
  * cli_crosscheck.c — `ttbi crosscheck CASE -o DIR`: the same case integrated by Newmark and by
  * SUNDIALS IDA (issue 5); per probe the peak of each, the difference of the peaks and the RMS
  * difference of the histories relative to the peak.  Exit 1 if a tolerance is exceeded.
+ *
+ * Accelerations are judged low-passed (issue 9): average-acceleration Newmark does not damp the
+ * content near its Nyquist frequency, IDA's BDF does, so their raw peaks differ by the content
+ * neither resolves (−15.6 % on the moving force over a beam).  Both histories are filtered at
+ * f_c = 1 / (60 Δt), Δt the output step — 16.7 Hz at 1 ms, where Newmark's period error
+ * (ωΔt)²/12 is 0.09 %, so that an undamped mode at f_c drifts by less than 0.1 % of a period per
+ * period — zero-phase (cli_lowpass.c); the raw rows are printed beside them.  At 1 / (20 Δt)
+ * (50 Hz) the moving force's third mode (43 Hz), undamped, drifts 84° over the crossing and the
+ * RMS difference was 9.5 %.
  */
 #include <errno.h>
 #include <math.h>
@@ -61,9 +70,18 @@ static int csv_read(const char *path, csv_table *t)
     return ok ? 0 : -1;
 }
 
-/* Compare column c of a and b; print a row; return 1 if a tolerance is exceeded. */
+#define LOWPASS_STEPS_PER_PERIOD 60.0
+
+static int is_acceleration(const char *name)
+{
+    size_t len = strlen(name);
+    return len > 5 && !strcmp(name + len - 5, "_m_s2");
+}
+
+/* Compare column c of a and b; print a row; return 1 if a tolerance is exceeded.  Raw
+ * accelerations are printed, not judged (their low-passed row is). */
 static int compare_column(const csv_table *a, const csv_table *b, int c,
-                          const crosscheck_tolerances *tol)
+                          const crosscheck_tolerances *tol, int lowpassed)
 {
     long n = a->n_rows < b->n_rows ? a->n_rows : b->n_rows;
     double peak_a = 0, peak_b = 0, sum_sq = 0;
@@ -73,6 +91,8 @@ static int compare_column(const csv_table *a, const csv_table *b, int c,
         peak_b = fmax(peak_b, fabs(vb));
         sum_sq += (va - vb) * (va - vb);
     }
+    char label[128];
+    snprintf(label, sizeof label, "%s%s", a->names[c], lowpassed ? " low-passed" : "");
     const char *name = a->names[c];
     size_t len = strlen(name);
     int is_disp = len > 2 && !strcmp(name + len - 2, "_m");
@@ -80,10 +100,15 @@ static int compare_column(const csv_table *a, const csv_table *b, int c,
     double rms_pct = peak_a > 0 ? 100.0 * sqrt(sum_sq / (double)(n ? n : 1)) / peak_a : 0.0;
     double peak_tol = is_disp ? tol->disp_pct : tol->other_pct;
     /* the rail's acceleration does not converge with mesh or dt (model-notes.md, "Integration") */
-    int judged = !(strncmp(name, "rail_", 5) == 0 && len > 5 && !strcmp(name + len - 5, "_m_s2"));
+    int rail_acc = strncmp(name, "rail_", 5) == 0 && is_acceleration(name);
+    int raw_acc = is_acceleration(name) && !lowpassed;
+    int judged = !rail_acc && !raw_acc;
     int bad = judged && !(fabs(peak_diff_pct) <= peak_tol && rms_pct <= tol->rms_pct);
-    printf("  %-32s %14.6e %14.6e %9.3f %9.3f  %s\n", name, peak_a, peak_b, peak_diff_pct, rms_pct,
-           !judged ? "not judged (rail acceleration)" : bad ? "EXCEEDS" : "ok");
+    printf("  %-43s %14.6e %14.6e %9.3f %9.3f  %s\n", label, peak_a, peak_b, peak_diff_pct,
+           rms_pct, rail_acc ? "not judged (rail acceleration)"
+                    : raw_acc ? "raw, judged low-passed"
+                    : bad     ? "EXCEEDS"
+                              : "ok");
     return bad;
 }
 
@@ -156,9 +181,19 @@ int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets
            s_ida.wall_time_s / fmax(s_newmark.wall_time_s, 1e-9));
     printf("  tolerances: peak %.2f %% (displacements), %.2f %% (others); RMS %.2f %% of the peak\n",
            tol->disp_pct, tol->other_pct, tol->rms_pct);
-    printf("  %-32s %14s %14s %9s %9s\n", "column", "peak newmark", "peak ida", "diff %", "RMS %");
+    double dt_s = a.n_rows > 1 ? a.values[a.n_columns] - a.values[0] : 0.0;
+    double fc_Hz = dt_s > 0.0 ? 1.0 / (LOWPASS_STEPS_PER_PERIOD * dt_s) : 0.0;
+    printf("  accelerations judged low-passed at %.4g Hz (1 / (%.0f x the output step %.4g s); "
+           "zero-phase Butterworth, both histories)\n", fc_Hz, LOWPASS_STEPS_PER_PERIOD, dt_s);
+    printf("  %-43s %14s %14s %9s %9s\n", "column", "peak newmark", "peak ida", "diff %", "RMS %");
     int bad = 0;
-    for (int c = 1; c < a.n_columns; c++) bad += compare_column(&a, &b, c, tol);
+    for (int c = 1; c < a.n_columns; c++) {
+        bad += compare_column(&a, &b, c, tol, 0);
+        if (!is_acceleration(a.names[c])) continue;
+        cli_lowpass_zero_phase(a.values + c, a.n_rows, a.n_columns, fc_Hz, dt_s);
+        cli_lowpass_zero_phase(b.values + c, b.n_rows, b.n_columns, fc_Hz, dt_s);
+        bad += compare_column(&a, &b, c, tol, 1);
+    }
     csv_free(&a);
     csv_free(&b);
     printf("%s\n", bad ? "crosscheck: FAILED" : "crosscheck: the two integrators agree");
