@@ -1,4 +1,5 @@
 # ttbi — coupled train–track–bridge dynamics.  make deps | make | make test | make bench | make paper
+#   make asan | make valgrind | make fuzz FUZZ_SECONDS=N  (issue 9: sanitizers and fuzzing)
 # Settings (override on the command line, e.g. make CC=clang)
 CC      ?= cc
 OPT     ?= -O2 -g
@@ -27,7 +28,7 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 TEST_SUPPORT := $(filter-out $(TEST_SRC),$(wildcard tests/*.c))
 TEST_SUPPORT_OBJ := $(TEST_SUPPORT:tests/%.c=$(BUILD)/obj/tests/%.o)
 
-.PHONY: all deps test bench paper plots clean
+.PHONY: all deps test bench paper plots clean asan valgrind fuzz
 .SECONDARY: $(TEST_SUPPORT_OBJ)
 
 all: $(BUILD)/ttbi $(BUILD)/libttbi.a $(BUILD)/libttbi.so
@@ -45,7 +46,8 @@ deps:
 	apt-get update
 	DEBIAN_FRONTEND=noninteractive apt-get install -y build-essential pkg-config \
 	  libsuitesparse-dev libsundials-dev libyaml-dev libcmocka-dev gnuplot-nox \
-	  libfftw3-dev liblapack-dev liblapacke-dev openmpi-bin libopenmpi-dev
+	  libfftw3-dev liblapack-dev liblapacke-dev openmpi-bin libopenmpi-dev \
+	  valgrind clang libclang-rt-14-dev
 	$(MAKE) all
 
 # the CLI finds the plot scripts of this checkout (TTBI_PLOTS_DIR overrides at run time)
@@ -71,7 +73,21 @@ $(BUILD)/ttbi: $(CLI_OBJ) $(BUILD)/libttbi.a
 
 $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a $(LIBS) $(CMOCKA_LIBS)
+	$(CC) $(CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT_OBJ) $(TEST_EXTRA_OBJ) $(BUILD)/libttbi.a \
+	  $(LIBS) $(CMOCKA_LIBS)
+
+# The fuzz targets, built with this compiler and renamed, replay their seeds and regression
+# inputs inside make test (tests/test_fuzz_regressions.c).
+FUZZ_TARGETS := case_load set_override profile_csv
+FUZZ_REPLAY_OBJ := $(FUZZ_TARGETS:%=$(BUILD)/obj/fuzz/fuzz_%.o) $(BUILD)/obj/fuzz/fuzz_input.o
+$(BUILD)/obj/fuzz/fuzz_%.o: tests/fuzz/fuzz_%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/fuzz -DLLVMFuzzerTestOneInput=fuzz_$*_one -c $< -o $@
+$(BUILD)/obj/fuzz/fuzz_input.o: tests/fuzz/fuzz_input.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/fuzz -c $< -o $@
+$(BUILD)/tests/test_fuzz_regressions: $(FUZZ_REPLAY_OBJ)
+$(BUILD)/tests/test_fuzz_regressions: TEST_EXTRA_OBJ = $(FUZZ_REPLAY_OBJ)
 
 # Every test program runs from the top directory; the last line counts all cmocka tests.
 test: all $(TEST_BIN)
@@ -111,6 +127,70 @@ bench: $(BUILD)/bench/ttbi_bench
 -include $(BENCH_OBJ:.o=.d)
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-asan $(FUZZ_BUILD)
+
+# The whole suite under AddressSanitizer and UBSan, in its own build directory; the CLI tests run
+# the instrumented CLI (TTBI_CLI).  Any report fails the run (halt_on_error, leaks included).
+SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+asan:
+	ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TTBI_CLI=./build-asan/ttbi \
+	  $(MAKE) BUILD=build-asan CC="$(CC) $(SAN_FLAGS)" OPT="-O1 -g" test
+
+# The test programs and the CLI on every shipped case (shortened) under valgrind memcheck: any
+# error or leak fails.  The long programs (Yellow River, the IDA cross-checks, the Frýba and Yang
+# & Yau references) would take hours under valgrind; make asan covers them.
+VALGRIND := valgrind --quiet --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect,possible \
+  --errors-for-leak-kinds=definite,indirect,possible
+VALGRIND_TESTS := test_bad_input test_beam_element test_case_load test_fuzz_regressions \
+  test_modes test_newmark test_probes test_statics
+VALGRIND_CASES := beam-moving-force beam-sprung-mass small-system yellow-river yellow-river-piers
+valgrind: all $(VALGRIND_TESTS:%=$(BUILD)/tests/%)
+	@set -e; for t in $(VALGRIND_TESTS); do echo "== valgrind $$t"; \
+	  $(VALGRIND) ./$(BUILD)/tests/$$t >$(BUILD)/valgrind-$$t.log 2>&1 || \
+	  { cat $(BUILD)/valgrind-$$t.log; exit 1; }; done
+	@set -e; for c in $(VALGRIND_CASES); do echo "== valgrind ttbi run cases/$$c.yaml (0.3 s)"; \
+	  rm -rf $(BUILD)/valgrind-run; \
+	  $(VALGRIND) ./$(BUILD)/ttbi run cases/$$c.yaml -o $(BUILD)/valgrind-run \
+	    --set solver.t_end_s=0.3 >$(BUILD)/valgrind-$$c.log 2>&1 || \
+	  { cat $(BUILD)/valgrind-$$c.log; exit 1; }; done
+	@rm -rf $(BUILD)/valgrind-run
+	@echo "valgrind: 0 errors, 0 leaks"
+
+# libFuzzer (clang): each target FUZZ_SECONDS seconds, seeded from cases/, tests/data and
+# tests/fuzz/corpus/TARGET; new inputs go to build-fuzz/corpus/TARGET, crashes to
+# build-fuzz/artifacts/TARGET/ (copy each into tests/fuzz/regressions/TARGET/: make test replays it).
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   := build-fuzz
+FUZZ_CFLAGS  := $(CSTD) -O1 -g $(WARN) -Iinclude -Isrc -Itests/fuzz $(KLU_CFLAGS) $(SUNDIALS_CFLAGS) \
+  $(YAML_CFLAGS) -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+FUZZ_LIB_OBJ := $(LIB_SRC:src/%.c=$(FUZZ_BUILD)/obj/%.o)
+FUZZ_SEEDS_case_load    := cases tests/data tests/data/bad tests/fuzz/regressions/case_load
+FUZZ_SEEDS_set_override := tests/fuzz/corpus/set_override tests/fuzz/regressions/set_override
+FUZZ_SEEDS_profile_csv  := tests/data tests/fuzz/regressions/profile_csv
+.SECONDARY: $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/fuzz_%) $(FUZZ_LIB_OBJ) $(FUZZ_BUILD)/obj/fuzz/fuzz_input.o \
+  $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/obj/fuzz/fuzz_%.o)
+$(FUZZ_BUILD)/obj/%.o: src/%.c
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -c $< -o $@
+$(FUZZ_BUILD)/obj/fuzz/%.o: tests/fuzz/%.c
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -c $< -o $@
+$(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/obj/fuzz/fuzz_%.o $(FUZZ_BUILD)/obj/fuzz/fuzz_input.o $(FUZZ_LIB_OBJ)
+	$(FUZZ_CC) -fsanitize=fuzzer,address,undefined -o $@ $^ $(LIBS)
+fuzz-run-%: $(FUZZ_BUILD)/fuzz_%
+	@mkdir -p $(FUZZ_BUILD)/corpus/$* $(FUZZ_BUILD)/artifacts/$*
+	@echo "== fuzz $* for $(FUZZ_SECONDS) s"
+	-./$< -max_total_time=$(FUZZ_SECONDS) -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+	  -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/artifacts/$*/ \
+	  $(FUZZ_BUILD)/corpus/$* $(FUZZ_SEEDS_$*) >$(FUZZ_BUILD)/fuzz_$*.log 2>&1
+	@grep -E "^#[0-9]+[[:space:]]+(INITED|DONE)|stat::number_of_executed_units|stat::average_exec_per_sec|ERROR|SUMMARY" \
+	  $(FUZZ_BUILD)/fuzz_$*.log
+	@[ -z "$$(ls -A $(FUZZ_BUILD)/artifacts/$*)" ] || \
+	  { echo "fuzz $*: crashes in $(FUZZ_BUILD)/artifacts/$*"; exit 1; }
+fuzz:
+	@status=0; for t in $(FUZZ_TARGETS); do \
+	  $(MAKE) --no-print-directory fuzz-run-$$t || status=1; done; exit $$status
 
 -include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(TEST_BIN:=.d)

@@ -1,5 +1,5 @@
 /*
- * cli_run.c — running build/ttbi from a test (cli_run.h).
+ * cli_run.c — running the CLI from a test (cli_run.h).
  */
 #include "cli_run.h"
 
@@ -9,6 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+const char *cli_binary(void)
+{
+    const char *bin = getenv("TTBI_CLI");
+    return bin != NULL && bin[0] != '\0' ? bin : "./build/ttbi";
+}
+
 /* Run with the redirections given (%s: the capture file). */
 static int run_captured(const char *args, const char *redirect, char *buf, size_t n)
 {
@@ -17,7 +23,7 @@ static int run_captured(const char *args, const char *redirect, char *buf, size_
     if (fd < 0) return -1;
     close(fd);
     snprintf(tail, sizeof tail, redirect, path);
-    snprintf(cmd, sizeof cmd, "./build/ttbi %s %s", args, tail);
+    snprintf(cmd, sizeof cmd, "%s %s %s", cli_binary(), args, tail);
     int status = system(cmd);
     if (cli_read_file(path, buf, n) != 0 && n > 0) buf[0] = '\0';
     remove(path);

@@ -1,12 +1,14 @@
 /*
- * cli_run.h — running build/ttbi from a test as a script would: the exit status, stderr captured.
+ * cli_run.h — running the CLI from a test as a script would: the exit status, stderr captured.
  */
 #ifndef TTBI_CLI_RUN_H
 #define TTBI_CLI_RUN_H
 
 #include <stddef.h>
 
-/* Run `./build/ttbi ARGS` (stdout discarded), stderr into err (size n, NUL-terminated); the exit
+/* The CLI under test: $TTBI_CLI (make asan and make valgrind set it), else ./build/ttbi. */
+const char *cli_binary(void);
+/* Run `CLI ARGS` (stdout discarded), stderr into err (size n, NUL-terminated); the exit
  * status, or 128 + the signal that ended it, or -1. */
 int cli_run(const char *args, char *err, size_t n);
 /* The same, stdout and stderr both into out. */

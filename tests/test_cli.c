@@ -35,7 +35,9 @@ static int ttbi(const char *args, char *err, size_t n)
 {
     char cmd[1024], path[128];
     snprintf(path, sizeof path, "%s/stderr.txt", out_dir);
-    snprintf(cmd, sizeof cmd, "./build/ttbi %s >/dev/null 2>'%s'", args, path);
+    const char *bin = getenv("TTBI_CLI"); /* make asan, make valgrind */
+    snprintf(cmd, sizeof cmd, "%s %s >/dev/null 2>'%s'", bin && bin[0] ? bin : "./build/ttbi", args,
+             path);
     int status = system(cmd);
     FILE *f = fopen(path, "r");
     size_t got = f ? fread(err, 1, n - 1, f) : 0;

@@ -131,7 +131,7 @@ static int interrupt_run(const char *dir, int signo, long min_bytes)
     if (pid == 0) {
         freopen("/dev/null", "w", stdout);
         freopen("/dev/null", "w", stderr);
-        execl("./build/ttbi", "ttbi", "run", "cases/yellow-river.yaml", "-o", dir, (char *)NULL);
+        execl(cli_binary(), "ttbi", "run", "cases/yellow-river.yaml", "-o", dir, (char *)NULL);
         _exit(127);
     }
     assert_true(pid > 0);
@@ -216,7 +216,7 @@ static void test_file_size_limit_names_the_file_and_leaves_nothing(void **state)
         setrlimit(RLIMIT_FSIZE, &lim);
         freopen("/dev/null", "w", stdout);
         freopen(err_path, "w", stderr);
-        execl("./build/ttbi", "ttbi", "run", "cases/small-system.yaml", "-o", dir, (char *)NULL);
+        execl(cli_binary(), "ttbi", "run", "cases/small-system.yaml", "-o", dir, (char *)NULL);
         _exit(127);
     }
     int status;
