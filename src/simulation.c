@@ -300,8 +300,8 @@ static ttbi_status integrate(ttbi_sim *sim, FILE *history, ttbi_progress_fn prog
         sim->t_done_s = t1;
         if (k % sim->c.outputs.every == 0 || k == n_steps) sample_probes(sim, t1, history);
         if (ferror(history)) return TTBI_ERR_IO; /* a full disk: stop now (finish_outputs) */
-        if (progress && progress(user, (double)k / (double)n_steps)) { /* every step: a signal
-                                                                          stops at its end */
+        /* every step, so that a signal stops the run at the end of the current one */
+        if (progress && progress(user, (double)k / (double)n_steps)) {
             error_set(err, NULL, 0, 0, "cancelled at t = %.6f s", t1);
             return TTBI_ERR_CANCELLED;
         }
