@@ -34,10 +34,14 @@ static double peak_rss_bytes(void)
     return 1024.0 * (double)ru.ru_maxrss;
 }
 
-/* First in this program, so that the process's peak RSS is this build's. */
+/* First in this program, so that the process's peak RSS is this build's.  Not under
+ * AddressSanitizer (make asan), whose shadow memory and redzones are no part of the program's. */
 static void test_memory_estimate_covers_the_peak(void **state)
 {
     (void)state;
+#if defined(__SANITIZE_ADDRESS__)
+    skip();
+#endif
     const char *sets[] = {"solver.t_end_s=0.3"};
     ttbi_case *c = load("cases/yellow-river.yaml", sets, 1);
     ttbi_estimate e;
