@@ -137,8 +137,8 @@ asan:
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TTBI_CLI=./build-asan/ttbi \
 	  $(MAKE) BUILD=build-asan CC="$(CC) $(SAN_FLAGS)" OPT="-O1 -g" test
 
-# The test programs and the CLI on every shipped case (shortened) under valgrind memcheck: any
-# error or leak fails.  The long programs (Yellow River, the IDA cross-checks, the Frýba and Yang
+# The test programs (and the CLI they start) and the CLI on every shipped case (shortened) under
+# valgrind memcheck: any error or leak fails.  The long programs (Yellow River, the IDA cross-checks, the Frýba and Yang
 # & Yau references) would take hours under valgrind; make asan covers them.
 VALGRIND := valgrind --quiet --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect,possible \
   --errors-for-leak-kinds=definite,indirect,possible
@@ -147,7 +147,7 @@ VALGRIND_TESTS := test_bad_input test_beam_element test_case_load test_fuzz_regr
 VALGRIND_CASES := beam-moving-force beam-sprung-mass small-system yellow-river yellow-river-piers
 valgrind: all $(VALGRIND_TESTS:%=$(BUILD)/tests/%)
 	@set -e; for t in $(VALGRIND_TESTS); do echo "== valgrind $$t"; \
-	  $(VALGRIND) ./$(BUILD)/tests/$$t >$(BUILD)/valgrind-$$t.log 2>&1 || \
+	  TTBI_CLI="$(VALGRIND) ./$(BUILD)/ttbi" $(VALGRIND) ./$(BUILD)/tests/$$t >$(BUILD)/valgrind-$$t.log 2>&1 || \
 	  { cat $(BUILD)/valgrind-$$t.log; exit 1; }; done
 	@set -e; for c in $(VALGRIND_CASES); do echo "== valgrind ttbi run cases/$$c.yaml (0.3 s)"; \
 	  rm -rf $(BUILD)/valgrind-run; \
