@@ -158,17 +158,19 @@ valgrind: all $(VALGRIND_TESTS:%=$(BUILD)/tests/%)
 	@echo "valgrind: 0 errors, 0 leaks"
 
 # libFuzzer (clang): each target FUZZ_SECONDS seconds, seeded from cases/, tests/data and
-# tests/fuzz/corpus/TARGET; new inputs go to build-fuzz/corpus/TARGET, crashes to
-# build-fuzz/artifacts/TARGET/ (copy each into tests/fuzz/regressions/TARGET/: make test replays it).
+# tests/fuzz/corpus/TARGET (the corpus of the issue-9 runs, merged with -merge=1); new inputs go
+# to build-fuzz/corpus/TARGET, crashes to build-fuzz/artifacts/TARGET/ (copy each into
+# tests/fuzz/regressions/TARGET/: make test replays it).
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
 FUZZ_BUILD   := build-fuzz
 FUZZ_CFLAGS  := $(CSTD) -O1 -g $(WARN) -Iinclude -Isrc -Itests/fuzz $(KLU_CFLAGS) $(SUNDIALS_CFLAGS) \
   $(YAML_CFLAGS) -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
 FUZZ_LIB_OBJ := $(LIB_SRC:src/%.c=$(FUZZ_BUILD)/obj/%.o)
-FUZZ_SEEDS_case_load    := cases tests/data tests/data/bad tests/fuzz/regressions/case_load
+FUZZ_SEEDS_case_load    := cases tests/data tests/data/bad tests/fuzz/corpus/case_load \
+  tests/fuzz/regressions/case_load
 FUZZ_SEEDS_set_override := tests/fuzz/corpus/set_override tests/fuzz/regressions/set_override
-FUZZ_SEEDS_profile_csv  := tests/data tests/fuzz/regressions/profile_csv
+FUZZ_SEEDS_profile_csv  := tests/data tests/fuzz/corpus/profile_csv tests/fuzz/regressions/profile_csv
 .SECONDARY: $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/fuzz_%) $(FUZZ_LIB_OBJ) $(FUZZ_BUILD)/obj/fuzz/fuzz_input.o \
   $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/obj/fuzz/fuzz_%.o)
 $(FUZZ_BUILD)/obj/%.o: src/%.c

@@ -1,6 +1,7 @@
 /*
  * test_fuzz_regressions.c — issue 9: the fuzz targets of tests/fuzz, built with the ordinary
- * compiler, replay their seed corpus and every regression input of tests/fuzz/regressions (each
+ * compiler, replay their seed corpus (with the corpus grown by the issue-9 runs) and every
+ * regression input of tests/fuzz/regressions (each
  * crash a fuzzer found, and hand-made edge cases).  A target aborts when an invariant fails; the
  * sanitizers of make asan catch the rest.
  */
@@ -51,13 +52,14 @@ static void test_case_load(void **state)
     long n = replay_dir("cases", fuzz_case_load_one) + replay_dir("tests/data", fuzz_case_load_one) +
              replay_dir("tests/data/bad", fuzz_case_load_one);
     assert_true(n >= 30);
+    assert_true(replay_dir("tests/fuzz/corpus/case_load", fuzz_case_load_one) >= 100);
     assert_true(replay_dir("tests/fuzz/regressions/case_load", fuzz_case_load_one) >= 1);
 }
 
 static void test_set_override(void **state)
 {
     (void)state;
-    assert_true(replay_dir("tests/fuzz/corpus/set_override", fuzz_set_override_one) >= 5);
+    assert_true(replay_dir("tests/fuzz/corpus/set_override", fuzz_set_override_one) >= 100);
     assert_true(replay_dir("tests/fuzz/regressions/set_override", fuzz_set_override_one) >= 1);
 }
 
@@ -65,6 +67,7 @@ static void test_profile_csv(void **state)
 {
     (void)state;
     assert_true(replay_dir("tests/data", fuzz_profile_csv_one) >= 8);
+    assert_true(replay_dir("tests/fuzz/corpus/profile_csv", fuzz_profile_csv_one) >= 100);
     assert_true(replay_dir("tests/fuzz/regressions/profile_csv", fuzz_profile_csv_one) >= 1);
 }
 
