@@ -4,6 +4,7 @@
  * estimate must be finite or refuse it.  Seeds: cases/ and tests/data (tests/fuzz/corpus/case).
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "fuzz_input.h"
@@ -25,5 +26,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             abort(); /* an accepted case has a finite estimate */
     }
     ttbi_case_free(c);
+    remove(path);
     return 0;
 }

@@ -26,5 +26,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (!isfinite(table.r_m[i])) abort();
         free(table.r_m);
     }
+    remove(path);
     return 0;
 }
