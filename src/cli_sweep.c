@@ -52,7 +52,10 @@ int sweep_run_point(const ttbi_study *s, const char *dir, size_t point,
     ttbi_case *c = NULL;
     ttbi_sim *sim = NULL;
     ttbi_error err;
+    ttbi_limits limits;
+    ttbi_limits_default(&limits);
     ttbi_status st = ttbi_study_point_case(s, point, &c, &err);
+    if (st == TTBI_OK) st = ttbi_case_check_limits(c, &limits, NULL, &err);
     if (st == TTBI_OK && make_dir(point_dir) != 0) {
         snprintf(err.message, sizeof err.message, "cannot create directory '%.900s': %s",
                  point_dir, strerror(errno));
