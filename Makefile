@@ -37,7 +37,12 @@ CLI_SRC := src/main.c $(wildcard src/cli_*.c)
 LIB_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
 CLI_OBJ := $(CLI_SRC:src/%.c=$(BUILD)/obj/%.o)
 TEST_SRC := $(wildcard tests/test_*.c)
+# Under make asan, not the program that replaces malloc for the whole process (ASan's allocator
+# owns it); the one that wraps the library's own calls (test_alloc_failure) runs.
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+ifeq ($(SANITIZE),address)
+TEST_BIN := $(filter-out $(BUILD)/tests/test_out_of_memory_anywhere,$(TEST_BIN))
+endif
 TEST_SUPPORT := $(filter-out $(TEST_SRC),$(wildcard tests/*.c))
 TEST_SUPPORT_OBJ := $(TEST_SUPPORT:tests/%.c=$(BUILD)/obj/tests/%.o)
 
@@ -225,7 +230,7 @@ SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fr
 asan:
 	ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TTBI_CLI=./build-asan/ttbi \
-	  $(MAKE) BUILD=build-asan CC="$(CC) $(SAN_FLAGS)" OPT="-O1 -g" test
+	  $(MAKE) BUILD=build-asan CC="$(CC) $(SAN_FLAGS)" OPT="-O1 -g" SANITIZE=address test
 
 # The test programs (and the CLI they start) and the CLI on every shipped case (shortened) under
 # valgrind memcheck: any error or leak fails.  The long programs (Yellow River, the IDA cross-checks, the Frýba and Yang

@@ -109,6 +109,11 @@ static void test_only_ttbi_symbols_are_exported(void **state)
  * thread-local or common; .data.rel.ro is read-only after relocation). */
 static void test_no_writable_global_data(void **state)
 {
+    /* Under make asan the installed library is instrumented: it carries ASan's own globals and
+     * cannot be loaded by a program linked with pkg-config's flags alone. */
+#if defined(__SANITIZE_ADDRESS__)
+    skip();
+#endif
     (void)state;
     static char out[1 << 20];
     assert_int_equal(command("objdump -t " TEST_PREFIX "/lib/libttbi.a", out, sizeof out), 0);
@@ -128,6 +133,11 @@ static void test_no_writable_global_data(void **state)
 
 static void test_the_installed_examples_build_and_run(void **state)
 {
+    /* Under make asan the installed library is instrumented: it carries ASan's own globals and
+     * cannot be loaded by a program linked with pkg-config's flags alone. */
+#if defined(__SANITIZE_ADDRESS__)
+    skip();
+#endif
     (void)state;
     char out[4096];
     int rc = command("cd build/tests/install_scratch && " ISOLATED
@@ -158,6 +168,11 @@ static void test_the_installed_examples_build_and_run(void **state)
 /* The README's minimal program (the first C block of its Embedding section), as printed there. */
 static void test_the_readme_program_builds_and_runs(void **state)
 {
+    /* Under make asan the installed library is instrumented: it carries ASan's own globals and
+     * cannot be loaded by a program linked with pkg-config's flags alone. */
+#if defined(__SANITIZE_ADDRESS__)
+    skip();
+#endif
     (void)state;
     char out[4096];
     int rc = command("awk '/^## Embedding/ {e = 1} e && /^```c$/ {f = 1; next} f && /^```$/ "

@@ -243,6 +243,18 @@ static int has_summary(const char *out_name, int point)
     return exists(name);
 }
 
+/* The point's summary exists and does not say complete: false (a stopped point's does). */
+static int is_complete(const char *out_name, int point)
+{
+    char path[512], text[8192];
+    snprintf(path, sizeof path, "%s/%s/points/%04d/summary.yaml", scratch_dir(), out_name, point);
+    FILE *f = fopen(path, "r");
+    if (f == NULL) return 0;
+    text[fread(text, 1, sizeof text - 1, f)] = '\0';
+    fclose(f);
+    return strstr(text, "\ncomplete: false") == NULL;
+}
+
 /* SIGINT once the first point is done: exit 130, no tables, the rest resumed by the same
  * command, and the tables then equal an uninterrupted study's. */
 static void test_interrupted_study_resumes(void **state)
@@ -259,11 +271,11 @@ static void test_interrupted_study_resumes(void **state)
         _exit(127);
     }
     assert_true(pid > 0);
-    for (int i = 0; i < 3000 && !has_summary("interrupted", 0); i++) {
+    for (int i = 0; i < 30000 && !is_complete("interrupted", 0); i++) {
         struct timespec ms = {0, 1000000};
         nanosleep(&ms, NULL);
     }
-    assert_true(has_summary("interrupted", 0));
+    assert_true(is_complete("interrupted", 0));
     kill(pid, SIGINT);
     int status;
     assert_int_equal(waitpid(pid, &status, 0), pid);
@@ -272,7 +284,7 @@ static void test_interrupted_study_resumes(void **state)
     assert_false(exists("interrupted/sweep.csv"));
     assert_false(has_summary("interrupted", 5));
     int done = 0;
-    for (int p = 0; p < 6; p++) done += has_summary("interrupted", p);
+    for (int p = 0; p < 6; p++) done += is_complete("interrupted", p);
     assert_int_equal(sweep(study, "interrupted", "-j 2", out, sizeof out), 0);
     char expected[64];
     snprintf(expected, sizeof expected, "%d points run, %d skipped", 6 - done, done);
