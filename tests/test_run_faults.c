@@ -20,23 +20,7 @@
 
 #include "assert_close.h"
 #include "cli_run.h"
-
-static char out_dir[64];
-
-static int setup(void **state)
-{
-    (void)state;
-    snprintf(out_dir, sizeof out_dir, "/tmp/ttbi_faults_XXXXXX");
-    return mkdtemp(out_dir) ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", out_dir);
-    return system(cmd) == 0 ? 0 : -1;
-}
+#include "scratch_dir.h"
 
 static void read_in(const char *dir, const char *name, char *buf, size_t n)
 {
@@ -86,7 +70,7 @@ static void test_divergence_keeps_the_history_and_says_why(void **state)
 {
     (void)state;
     char out[16384], args[512], dir[256];
-    snprintf(dir, sizeof dir, "%s/diverged", out_dir);
+    snprintf(dir, sizeof dir, "%s/diverged", scratch_dir());
     snprintf(args, sizeof args, "run cases/small-system.yaml -o %s --set solver.beta=0.05 "
                                 "--set solver.dt_s=0.005", dir);
     assert_int_equal(cli_run_output(args, out, sizeof out), 1);
@@ -105,7 +89,7 @@ static void test_singular_matrix_stops_at_once(void **state)
 {
     (void)state;
     char out[16384], args[512], dir[256];
-    snprintf(dir, sizeof dir, "%s/singular", out_dir);
+    snprintf(dir, sizeof dir, "%s/singular", scratch_dir());
     snprintf(args, sizeof args, "run tests/data/faults/unsupported_beam.yaml -o %s", dir);
     assert_int_equal(cli_run_output(args, out, sizeof out), 1);
     assert_non_null(strstr(out, "singular at t = 0.000000 s, first zero pivot at bridge node"));
@@ -158,7 +142,7 @@ static void test_sigint_stops_at_the_end_of_a_step(void **state)
 {
     (void)state;
     char dir[256];
-    snprintf(dir, sizeof dir, "%s/sigint", out_dir);
+    snprintf(dir, sizeof dir, "%s/sigint", scratch_dir());
     assert_int_equal(interrupt_run(dir, SIGINT, 200000), 130);
     check_interrupted(dir);
 }
@@ -167,7 +151,7 @@ static void test_sigterm_stops_at_the_end_of_a_step(void **state)
 {
     (void)state;
     char dir[256];
-    snprintf(dir, sizeof dir, "%s/sigterm", out_dir);
+    snprintf(dir, sizeof dir, "%s/sigterm", scratch_dir());
     assert_int_equal(interrupt_run(dir, SIGTERM, 200000), 143);
     check_interrupted(dir);
 }
@@ -184,7 +168,7 @@ static void test_full_disk_names_the_file_and_leaves_nothing(void **state)
 {
     (void)state;
     char mnt[256], dir[300], args[512], err[8192];
-    snprintf(mnt, sizeof mnt, "%s/tmpfs", out_dir);
+    snprintf(mnt, sizeof mnt, "%s/tmpfs", scratch_dir());
     assert_int_equal(mkdir(mnt, 0777), 0);
     if (mount("tmpfs", mnt, "tmpfs", 0, "size=64k") != 0) {
         rmdir(mnt);
@@ -207,8 +191,8 @@ static void test_file_size_limit_names_the_file_and_leaves_nothing(void **state)
 {
     (void)state;
     char dir[256], err_path[300], err[8192];
-    snprintf(dir, sizeof dir, "%s/fsize", out_dir);
-    snprintf(err_path, sizeof err_path, "%s/fsize.err", out_dir);
+    snprintf(dir, sizeof dir, "%s/fsize", scratch_dir());
+    snprintf(err_path, sizeof err_path, "%s/fsize.err", scratch_dir());
     pid_t pid = fork();
     if (pid == 0) {
         struct rlimit lim = {65536, 65536};
@@ -232,7 +216,7 @@ static void test_output_path_that_is_a_file(void **state)
 {
     (void)state;
     char path[256], args[512], err[4096];
-    snprintf(path, sizeof path, "%s/a_file", out_dir);
+    snprintf(path, sizeof path, "%s/a_file", scratch_dir());
     FILE *f = fopen(path, "w");
     assert_non_null(f);
     fclose(f);
@@ -251,7 +235,7 @@ static void test_results_of_another_run_are_not_overwritten(void **state)
 {
     (void)state;
     char dir[256], args[512], err[4096], before[65536], after[65536];
-    snprintf(dir, sizeof dir, "%s/kept", out_dir);
+    snprintf(dir, sizeof dir, "%s/kept", scratch_dir());
     snprintf(args, sizeof args, "run cases/small-system.yaml -o %s --set solver.t_end_s=0.2", dir);
     assert_int_equal(cli_run(args, err, sizeof err), 0);
     read_in(dir, "summary.yaml", before, sizeof before);
@@ -288,5 +272,5 @@ int main(void)
         cmocka_unit_test(test_output_path_that_is_a_file),
         cmocka_unit_test(test_results_of_another_run_are_not_overwritten),
     };
-    return cmocka_run_group_tests_name("run_faults", tests, setup, teardown);
+    return cmocka_run_group_tests_name("run_faults", tests, scratch_dir_create, scratch_dir_remove);
 }
