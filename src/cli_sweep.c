@@ -25,13 +25,18 @@ void sweep_point_dir(const ttbi_study *s, const char *dir, size_t point, char *b
     snprintf(buf, size, "%s/points/%0*zu", dir, width, point);
 }
 
+int sweep_point_summary(const ttbi_study *s, const char *dir, size_t point, run_summary *out)
+{
+    char point_dir[1100], path[1200];
+    sweep_point_dir(s, dir, point, point_dir, sizeof point_dir);
+    snprintf(path, sizeof path, "%s/summary.yaml", point_dir);
+    return summary_read(path, out);
+}
+
 int sweep_point_complete(const ttbi_study *s, const char *dir, size_t point)
 {
-    char path[1200];
-    sweep_point_dir(s, dir, point, path, sizeof path - 16);
-    strcat(path, "/summary.yaml");
     run_summary summary;
-    return summary_read(path, &summary) == 0 && summary.complete;
+    return sweep_point_summary(s, dir, point, &summary) == 0 && summary.complete;
 }
 
 /* The library's progress callback in a worker: stop at the end of a step once signalled. */

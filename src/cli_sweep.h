@@ -35,6 +35,8 @@ int summary_read(const char *path, run_summary *out);
 
 /* DIR/points/NNNN into buf (NNNN zero-padded to the width of the largest index, at least 4). */
 void sweep_point_dir(const ttbi_study *s, const char *dir, size_t point, char *buf, size_t size);
+/* The point's summary.yaml into out: 0 on success, −1 if it is missing or not a summary. */
+int sweep_point_summary(const ttbi_study *s, const char *dir, size_t point, run_summary *out);
 int sweep_point_complete(const ttbi_study *s, const char *dir, size_t point);
 /* Run one point into its directory; an exit code (128 + signal when interrupted). */
 int sweep_run_point(const ttbi_study *s, const char *dir, size_t point,

@@ -111,10 +111,7 @@ static void write_row(FILE *f, const sweep_table *t, size_t point, const run_sum
 /* The summary of a point if it is complete and has the probes of the header, else NULL. */
 static const run_summary *point_result(sweep_table *t, size_t point, run_summary *r)
 {
-    char path[1200];
-    sweep_point_dir(t->s, t->dir, point, path, sizeof path - 16);
-    strcat(path, "/summary.yaml");
-    if (summary_read(path, r) != 0 || !r->complete) return NULL;
+    if (sweep_point_summary(t->s, t->dir, point, r) != 0 || !r->complete) return NULL;
     if (!t->have_header) {
         t->header = *r;
         t->have_header = 1;
