@@ -1,0 +1,13 @@
+/*
+ * clock.c — the one monotonic clock of the library and the command line (clock.h).
+ */
+#include "base/clock.h"
+
+#include <time.h>
+
+double clock_monotonic_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
