@@ -87,7 +87,7 @@ static const range R_DISTANCE_M = NONNEG_WITHIN(0.0, 1e6);
 #define TEXT(k, doc_, T, member)                                                               \
     {.key = k, .type = V_TEXT, .presence = REQUIRED, .unit = "", .doc = doc_,                  \
      .offset = DEST(T, member), .text_size = sizeof((T *)0)->member}
-/* A key read against other keys by reader (case_load.c). */
+/* A key read against other keys by reader (case_rules.c). */
 #define CHECKED(k, type_, chars, doc_, reader)                                                 \
     {.key = k, .type = type_, .presence = REQUIRED, .unit = "", .doc = doc_,                   \
      .name_chars = chars, .offset = NO_DEST, .read = reader}

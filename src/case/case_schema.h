@@ -1,7 +1,7 @@
 /*
- * case_schema.h — the case file's schema as tables (internal; case_schema.c holds them,
- * case_load.c reads a document with them, tests/test_case_docs.c checks cases/README.md against
- * them).
+ * case_schema.h — the case file's schema as tables (internal; case_schema.c holds them, the
+ * generic reader case_reader.c reads a document with them, tests/test_case_docs.c checks
+ * cases/README.md against them).
  *
  * Each mapping is a map_spec: a table of field_spec (key, type, required or not, limits,
  * default, unit, meaning, and where the value is stored: an offset into the mapping's struct),
@@ -113,7 +113,7 @@ const char *schema_quantity_word(case_quantity quantity);
 /* The quantity a unit measures, for "is not a positive mass". */
 const char *schema_unit_noun(const char *unit);
 
-/* The checks that involve several keys and the keys read against others (case_load.c). */
+/* The checks that involve several keys and the keys read against others (case_rules.c). */
 ttbi_status validate_case(const map_read *m);
 ttbi_status validate_section(const map_read *m);
 ttbi_status validate_damping(const map_read *m);

@@ -1,7 +1,7 @@
 /*
  * yaml_tree.h — a YAML document as a graph of libyaml nodes, edited in place by overrides,
  * remembering where every node came from: a line and column of the file, or the override that
- * made it (internal; used by case_load.c and study.c).
+ * made it (internal; used by the case reader and study.c).
  *
  * Node ids are libyaml's (1-based, 0 = no node).  An override "path.to.key=value" walks mappings
  * by key and sequences by 0-based index; it replaces a scalar or adds a scalar key to a mapping
