@@ -113,17 +113,17 @@ static const range R_DISTANCE_M = NONNEG_WITHIN(0.0, 1e6);
     {.key = k, .type = V_FLAGS, .presence = REQUIRED, .unit = "", .doc = doc_,                 \
      .choices = words, .offset = DEST(T, first)}
 
-/* Word lists in the order of the enums of case.h: a choice's index is its enum value. */
+/* Word lists in the order of the enums of case.h: a choice's index is its enum value (those
+ * that the rules' messages name too, schema_vehicle_kinds and schema_quantities, are in
+ * case_schema_lookup.c). */
 static const char *const fix_names[] = {"u", "v", "theta", NULL};
 static const char *const joint_names[] = {"rigid", "bearing", NULL};
 static const char *const damping_kinds[] = {"none", "rayleigh", "viscous", NULL};
-static const char *const vehicle_kinds[] = {"wagon", "sprung_mass", "moving_force", NULL};
 static const char *const irregularity_kinds[] = {"none", "sine", "psd", "file", NULL};
 static const char *const spectra[] = {"german_low", "german_high", "fra1", "fra2", "fra3",
                                       "fra4", "fra5", "fra6", NULL};
 static const char *const probe_kinds[] = {"bridge", "rail", "contact_force", "car_body", "bogie",
                                           NULL};
-static const char *const quantities[] = {"displacement", "velocity", "acceleration", NULL};
 static const char *const integrators[] = {"newmark", "ida", NULL};
 
 _Static_assert(PIER_JOINT_BEARING == 1 && DAMPING_VISCOUS == 2 && VEHICLE_MOVING_FORCE == 2 &&
@@ -263,7 +263,7 @@ static const map_spec track_spec = SPEC(track_fields);
     NUMBER(k, REQUIRED, rng, 0, unit_, doc_, DEST(case_vehicle_type, member))
 static const field_spec vehicle_fields[] = {
     UNIQUE_NAME("name", NAME_CHARS, "vehicle type name", DEST(case_vehicle_type, name)),
-    CHOICE("kind", REQUIRED, vehicle_kinds, "wagon, sprung_mass or moving_force",
+    CHOICE("kind", REQUIRED, schema_vehicle_kinds, "wagon, sprung_mass or moving_force",
            DEST(case_vehicle_type, kind)),
 };
 static const field_spec wagon_fields[] = {
@@ -390,7 +390,7 @@ static const field_spec solver_fields[] = {
 static const map_spec solver_spec = VALIDATED_SPEC(solver_fields, validate_solver);
 
 /* outputs */
-#define PROBE_QUANTITY CHOICE("quantity", REQUIRED, quantities, \
+#define PROBE_QUANTITY CHOICE("quantity", REQUIRED, schema_quantities, \
                               "displacement, velocity or acceleration", DEST(case_probe, quantity))
 #define PROBE_LOWPASS NUMBER("lowpass_Hz", OPTIONAL, &R_NONNEG, 0, "Hz", "low-pass cut-off", \
                              DEST(case_probe, lowpass_Hz))
@@ -485,66 +485,3 @@ static const field_spec case_fields[] = {
     MAP("checks", OPTIONAL, &checks_spec, "limits of the code checks", DEST(ttbi_case, checks)),
 };
 const map_spec case_spec = VALIDATED_SPEC(case_fields, validate_case);
-
-/* ---- looking keys up ----------------------------------------------------------------------- */
-
-const char *schema_unit_noun(const char *unit)
-{
-    static const struct {
-        const char *unit, *noun;
-    } nouns[] = {
-        {"m", "length"}, {"m^2", "area"}, {"m^4", "second moment of area"}, {"kg", "mass"},
-        {"kg m^2", "moment of inertia"}, {"kg/m", "mass per metre"}, {"kg/m^3", "density"},
-        {"Pa", "modulus"}, {"N", "force"}, {"N/m", "stiffness"},
-        {"N/m^2", "stiffness per metre"}, {"N s/m", "damping coefficient"},
-        {"N s/m^2", "damping coefficient per metre"}, {"s", "time"}, {"Hz", "frequency"},
-        {"m/s", "speed"}, {"km/h", "speed"}, {"m/s^2", "acceleration"},
-    };
-    for (size_t i = 0; i < sizeof nouns / sizeof nouns[0]; i++)
-        if (strcmp(unit, nouns[i].unit) == 0) return nouns[i].noun;
-    return "value";
-}
-
-int schema_kind_count(const map_spec *spec)
-{
-    const field_spec *kind = spec->kinds != NULL ? schema_find(spec, "kind") : NULL;
-    int n = 0;
-    while (kind != NULL && kind->choices[n] != NULL) n++;
-    return n;
-}
-
-const map_spec *schema_kind_keys(const map_spec *spec, int kind)
-{
-    return spec->kinds != NULL && kind >= 0 ? &spec->kinds[kind] : NULL;
-}
-
-const field_spec *schema_find(const map_spec *spec, const char *key)
-{
-    for (size_t i = 0; spec != NULL && i < spec->n_fields; i++)
-        if (strcmp(spec->fields[i].key, key) == 0) return &spec->fields[i];
-    return NULL;
-}
-
-const field_spec *schema_field(const map_spec *spec, int kind, const char *key)
-{
-    const field_spec *f = schema_find(spec, key);
-    return f != NULL ? f : schema_find(schema_kind_keys(spec, kind), key);
-}
-
-const field_spec *schema_field_any_kind(const map_spec *spec, const char *key)
-{
-    const field_spec *f = schema_find(spec, key);
-    for (int k = 0; f == NULL && k < schema_kind_count(spec); k++)
-        f = schema_find(&spec->kinds[k], key);
-    return f;
-}
-
-const char *schema_vehicle_kind_word(case_vehicle_kind kind)
-{
-    return vehicle_kinds[kind];
-}
-
-const char *schema_quantity_word(case_quantity quantity)
-{
-    return quantities[quantity];
-}

@@ -96,6 +96,10 @@ struct map_spec {
 
 /* The top level of a case file. */
 extern const map_spec case_spec;
+/* The words of a vehicle's kind and of a probe's quantity (case_schema_lookup.c), in the order
+ * of the enums of case.h. */
+extern const char *const schema_vehicle_kinds[];
+extern const char *const schema_quantities[];
 
 /* The table of keys a mapping of kind `kind` has beyond the common ones (NULL if none). */
 const map_spec *schema_kind_keys(const map_spec *spec, int kind);
