@@ -1,10 +1,11 @@
 /*
- * test_case_docs.c — cases/README.md's key tables ("## Keys") agree with the loader's schema
- * (src/case/case_schema.c): every key of the schema is documented (in a table row, in the
- * paragraph that introduces a mapping, "`train.consist[i]`: `type` ...", or as the items
- * `{a, b}` of a list's row), every key of a table is in the schema, under the same kind, and
- * where the table has the columns, with the same unit, presence (req., one of, optional) and
- * default.
+ * test_case_docs.c — cases/README.md's key tables agree with the schemas the reader reads:
+ * those of "## Keys" with the case file's (src/case/case_schema.c), those of "## Study files"
+ * with the study file's (src/case/study_file.c).  Every key of a schema is documented in its
+ * section (in a table row, in the paragraph that introduces a mapping, "`train.consist[i]`:
+ * `type` ...", or as the items `{a, b}` of a list's row), every key of a table is in the schema,
+ * under the same kind, and where the table has the columns, with the same unit, presence (req.,
+ * one of, optional) and default.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -16,6 +17,7 @@
 #include <cmocka.h>
 
 #include "case/case_schema.h"
+#include "case/study.h"
 
 enum { MAX_KEYS = 400, PATH_MAX_LEN = 160, CELL_MAX = 1024, MAX_CELLS = 8, LINE_MAX_LEN = 4096 };
 
@@ -267,9 +269,10 @@ static void read_prose_line(readme_state *r, char *line)
         add_doc(r->base, word, r->line);
 }
 
-/* The key tables of cases/README.md ("## Keys"): a "### `section`" heading or a paragraph
- * opening with "`path`:" gives the path of the keys of the tables and prose that follow. */
-static void read_readme(const char *path)
+/* The key tables of a section of cases/README.md ("## Keys"): a "### `section`" heading or a
+ * paragraph opening with "`path`:" gives the path of the keys of the tables and prose that
+ * follow. */
+static void read_readme(const char *path, const char *section)
 {
     FILE *f = fopen(path, "r");
     assert_non_null(f);
@@ -278,7 +281,7 @@ static void read_readme(const char *path)
     int in_keys = 0;
     while (fgets(line, sizeof line, f) != NULL) {
         r.line++;
-        if (strncmp(line, "## ", 3) == 0) in_keys = strncmp(line, "## Keys", 7) == 0;
+        if (strncmp(line, "## ", 3) == 0) in_keys = strncmp(line, section, strlen(section)) == 0;
         if (!in_keys) continue;
         if (strncmp(line, "### ", 4) == 0)
             snprintf(r.base, sizeof r.base, "%s",
@@ -358,26 +361,41 @@ static void check_doc_key(const doc_key *d)
     if (d->has_def) check_default(d, f);
 }
 
-static void test_readme_keys_match_schema(void **state)
+/* The section of cases/README.md against the schema spec, which has at least min_keys keys. */
+static void check_section(const map_spec *spec, const char *section, int min_keys)
 {
-    (void)state;
-    walk(&case_spec, "");
-    read_readme("cases/README.md");
-    assert_true(n_schema > 100);
+    n_schema = n_docs = 0;
+    failures[0] = '\0';
+    walk(spec, "");
+    read_readme("cases/README.md", section);
+    assert_true(n_schema >= min_keys);
     for (int i = 0; i < n_docs; i++)
         if (docs[i].in_table) check_doc_key(&docs[i]);
     for (int i = 0; i < n_schema; i++)
         if (!documented(&schema[i]))
-            failure("%s%s%s (%s) is not documented in cases/README.md", schema[i].path,
+            failure("%s%s%s (%s) is not documented in cases/README.md, %s", schema[i].path,
                     schema[i].kind ? " of kind " : "", schema[i].kind ? schema[i].kind : "",
-                    schema[i].field->doc);
+                    schema[i].field->doc, section);
     if (failures[0] != '\0') fail_msg("%s", failures);
+}
+
+static void test_readme_keys_match_schema(void **state)
+{
+    (void)state;
+    check_section(&case_spec, "## Keys", 100);
+}
+
+static void test_readme_study_keys_match_study_schema(void **state)
+{
+    (void)state;
+    check_section(&study_spec, "## Study files", 14);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_readme_keys_match_schema),
+        cmocka_unit_test(test_readme_study_keys_match_study_schema),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

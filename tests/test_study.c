@@ -166,18 +166,33 @@ static void test_validation_errors(void **state)
              2, 1, "unknown key 'axis'");
     load_bad("base: @TOP@/cases/small-system.yaml\n"
              "axes: [{key: train.speed_km_h, values: []}]\n",
-             2, 40, "expected a non-empty list");
+             2, 40, "axes[0].values: empty list; expected at least one item");
     load_bad("base: @TOP@/cases/small-system.yaml\n"
              "axes: [{key: train.speed_km_h, values: [80]}]\n"
              "seeds: {count: 0}\n",
-             3, 16, "expected an integer >= 1");
+             3, 16, "seeds.count: 0 is out of range; expected an integer in [1, 1000000]");
     load_bad("base: @TOP@/cases/small-system.yaml\n"
              "axes: [{key: train.speed_km_h, values: [[80]]}]\n",
              2, 41, "expected a single value");
     load_bad("base: @TOP@/cases/small-system.yaml\n"
              "axes: [{key: train.speed_km_h, values: [80]}]\n"
              "combine: cross\n",
-             3, 10, "expected product");
+             3, 10, "combine: expected one of: product, zip");
+    /* the generic reader of case files reads study files: the same checks of keys */
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{name: v, key: bridge.stiffness_factor, variants: [{name: a}]}]\n",
+             2, 48, "axes[0]: 'key' and 'variants' are mutually exclusive");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{variants: [{name: a, set: {}}]}]\n",
+             2, 8, "axes[0]: missing required key 'name' of an axis of variants");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{key: train.speed_km_h, values: [80]}]\n"
+             "base: other.yaml\n",
+             3, 1, "duplicate key 'base' (first given at line 1)");
+    load_bad("base: @TOP@/cases/small-system.yaml\n"
+             "axes: [{key: train.speed_km_h, values: [80]}]\n"
+             "seeds: {count: 3, first: 4294967294}\n",
+             3, 26, "seeds.first: 4294967294 is too large for 3 seeds");
     /* an error of the base case itself is reported in the base case, naming the point */
     char path[256];
     write_study("nobase.yaml", "base: no-such-case.yaml\naxes: [{key: a.b, values: [1]}]\n",

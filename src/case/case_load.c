@@ -5,7 +5,6 @@
  * (case_reader.c) walks; the errors are located as cases/README.md, "Errors", says
  * (case_messages.h).  Also the number a key has in a case (the calibration's starting values).
  */
-#include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,24 +15,9 @@
 
 /* ---- the case ------------------------------------------------------------------------------ */
 
-/* The document's root must be a mapping before overrides walk it. */
-static ttbi_status check_root(const loader *ld)
-{
-    int root = yaml_tree_root(&ld->tree);
-    char keys[LIST_LEN];
-    if (root != 0) return expect_map(ld, root, "");
-    error_set(ld->err, ld->file, 0, 0, "the case file is empty; expected a mapping with the keys "
-              "%s", list_keys(&case_spec, NO_KIND, keys));
-    return TTBI_ERR_INPUT;
-}
-
-
+/* The overrides applied to the open document of ld, then the document read into c. */
 static ttbi_status load(loader *ld, const char *const *overrides, size_t n_overrides, ttbi_case *c)
 {
-    if (ld->text != NULL) TRY(yaml_tree_load_buffer(&ld->tree, ld->text, ld->text_length, ld->file,
-                                                    ld->err));
-    else TRY(yaml_tree_load(&ld->tree, ld->file, ld->err));
-    TRY(check_root(ld));
     for (size_t i = 0; i < n_overrides; i++) {
         if (overrides[i] == NULL) {
             error_set(ld->err, YAML_OVERRIDE_ORIGIN, 0, 0, "override %zu is NULL; expected "
@@ -74,13 +58,12 @@ static ttbi_status check_arguments(const char *what, const char *source, const c
 static ttbi_status load_new_case(loader *ld, const char *const *overrides, size_t n_overrides,
                                  ttbi_case **out)
 {
-    ld->c_numeric = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
-    if (ld->c_numeric == (locale_t)0) return error_nomem(ld->err, "the C locale for numbers");
-    ttbi_case *c = calloc(1, sizeof *c);
-    ttbi_status status = c != NULL ? load(ld, overrides, n_overrides, c)
-                                   : error_nomem(ld->err, "the case");
-    yaml_tree_free(&ld->tree);
-    freelocale(ld->c_numeric);
+    ttbi_case *c = NULL;
+    ttbi_status status = loader_open(ld, &case_spec, "the case file");
+    if (status == TTBI_OK && (c = calloc(1, sizeof *c)) == NULL)
+        status = error_nomem(ld->err, "the case");
+    if (status == TTBI_OK) status = load(ld, overrides, n_overrides, c);
+    loader_close(ld);
     if (status == TTBI_OK)
         *out = c;
     else
@@ -90,18 +73,14 @@ static ttbi_status load_new_case(loader *ld, const char *const *overrides, size_
 
 /* ---- the value of a key (calibration) --------------------------------------------------- */
 
-/* The number at the key's path in the document after the overrides, or the schema's default
- * when the document leaves an optional key out. */
+/* The number at the key's path in the open document of ld after the overrides, or the schema's
+ * default when the document leaves an optional key out. */
 static ttbi_status key_number(loader *ld, const char *const *overrides, size_t n_overrides,
                               const char *key, double *out)
 {
     char text[YAML_OVERRIDE_PATH_MAX + 2];
     yaml_override o;
     yaml_target at;
-    if (ld->text != NULL) TRY(yaml_tree_load_buffer(&ld->tree, ld->text, ld->text_length, ld->file,
-                                                    ld->err));
-    else TRY(yaml_tree_load(&ld->tree, ld->file, ld->err));
-    TRY(check_root(ld));
     for (size_t i = 0; i < n_overrides; i++) TRY(apply_override(ld, overrides[i]));
     snprintf(text, sizeof text, "%s=", key);
     TRY(yaml_override_parse(text, &o, ld->err));
@@ -138,11 +117,9 @@ ttbi_status case_key_number(const char *path, const char *yaml, size_t len,
         error_set(err, NULL, 0, 0, "fit key %.40s...: the key is too long", key);
         return TTBI_ERR_INPUT;
     }
-    ld.c_numeric = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
-    if (ld.c_numeric == (locale_t)0) return error_nomem(err, "a locale to read the case");
-    ttbi_status status = key_number(&ld, overrides, n_overrides, key, out);
-    yaml_tree_free(&ld.tree);
-    freelocale(ld.c_numeric);
+    ttbi_status status = loader_open(&ld, &case_spec, "the case file");
+    if (status == TTBI_OK) status = key_number(&ld, overrides, n_overrides, key, out);
+    loader_close(&ld);
     return status;
 }
 

@@ -10,6 +10,7 @@
 #include "case/case_reader.h"
 
 #include <limits.h>
+#include <locale.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -17,6 +18,28 @@ ttbi_status expect_map(const loader *ld, int node, const char *path)
 {
     if (type_of(ld, node) == YAML_MAPPING_NODE) return TTBI_OK;
     return fail_expected(ld, node, path, "a mapping");
+}
+
+ttbi_status loader_open(loader *ld, const map_spec *spec, const char *what)
+{
+    ld->c_numeric = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    if (ld->c_numeric == (locale_t)0) return error_nomem(ld->err, "the C locale for numbers");
+    if (ld->text != NULL)
+        TRY(yaml_tree_load_buffer(&ld->tree, ld->text, ld->text_length, ld->file, ld->err));
+    else
+        TRY(yaml_tree_load(&ld->tree, ld->file, ld->err));
+    int root = yaml_tree_root(&ld->tree);
+    char keys[LIST_LEN];
+    if (root != 0) return expect_map(ld, root, "");
+    error_set(ld->err, ld->file, 0, 0, "%s is empty; expected a mapping with the keys %s", what,
+              list_keys(spec, NO_KIND, keys));
+    return TTBI_ERR_INPUT;
+}
+
+void loader_close(loader *ld)
+{
+    yaml_tree_free(&ld->tree);
+    if (ld->c_numeric != (locale_t)0) freelocale(ld->c_numeric);
 }
 
 /* A list of min_items to max_items items; its length in *n. */
@@ -178,7 +201,8 @@ static ttbi_status check_on_girder(const map_read *m, const field_spec *f)
 {
     if (!f->on_girder) return TTBI_OK;
     const double *x = member_of(m->dest, f->offset);
-    return check_position(m->ld, m->map, m->path, f->key, *x, 0.0, girder_length_m(&m->c->bridge),
+    const ttbi_case *c = m->top; /* positions on the girder are keys of case files */
+    return check_position(m->ld, m->map, m->path, f->key, *x, 0.0, girder_length_m(&c->bridge),
                           "the girder");
 }
 
@@ -250,7 +274,7 @@ static ttbi_status read_list(const map_read *m, const field_spec *f, int list, c
             TRY(read_number(ld, item, item_p, f, dest));
             continue;
         }
-        TRY(read_map(ld, item, item_p, f->sub, dest, i, m->c));
+        TRY(read_map(ld, item, item_p, f->sub, dest, i, m->top));
         TRY(check_unique(ld, item, item_p, path, f, i, items));
     }
     return TTBI_OK;
@@ -266,7 +290,7 @@ static ttbi_status read_map_field(const map_read *m, const field_spec *f, int no
         if (!f->flags_present) store_defaults(f->sub, dest);
         return TTBI_OK;
     }
-    TRY(read_map(m->ld, node, path, f->sub, dest, -1, m->c));
+    TRY(read_map(m->ld, node, path, f->sub, dest, -1, m->top));
     if (f->flags_present) *(int *)member_of(dest, f->present_offset) = 1;
     return TTBI_OK;
 }
@@ -319,10 +343,10 @@ static ttbi_status read_kind(map_read *m, const map_spec *spec)
 /* A mapping of spec into dest (item index of its list, -1 if none): its kind, its keys, its
  * numbers, the positions on the girder, the other fields, then the checks of several keys. */
 ttbi_status read_map(const loader *ld, int map, const char *path, const map_spec *spec,
-                            void *dest, int index, ttbi_case *c)
+                            void *dest, int index, void *top)
 {
     map_read m = {.ld = ld, .map = map, .path = path, .dest = dest, .kind = NO_KIND,
-                  .index = index, .c = c};
+                  .index = index, .top = top};
     if (spec->kinds != NULL) TRY(read_kind(&m, spec));
     TRY(check_keys(ld, map, path, spec, m.kind));
     TRY(for_each_field(&m, spec, read_si_number));

@@ -61,7 +61,8 @@ ttbi_status validate_vehicle_type(const map_read *m)
 /* The index of the vehicle type named by the consist item's "type". */
 ttbi_status read_consist_type(const map_read *m, const field_spec *f)
 {
-    const case_train *tr = &m->c->train;
+    const ttbi_case *c = m->top;
+    const case_train *tr = &c->train;
     case_consist_item *ci = m->dest;
     char type_path[PATH_LEN], names[LIST_LEN] = "", what[QUOTE_MAX + 24];
     int node = value_of(m->ld, m->map, f->key);
@@ -108,7 +109,7 @@ ttbi_status validate_irregularity(const map_read *m)
 ttbi_status validate_solver(const map_read *m)
 {
     case_solver *s = m->dest;
-    const ttbi_case *c = m->c;
+    const ttbi_case *c = m->top;
     s->end = value_of(m->ld, m->map, "t_end_s") != 0 ? END_TIME : END_PAST_BRIDGE;
     const char *key = c->track.present ? "track.element_length_m" : "bridge.element_length_m";
     double element_m = c->track.present ? c->track.element_length_m : c->bridge.element_length_m;
@@ -144,7 +145,8 @@ static int wheels_of(const case_vehicle_type *v)
 /* A vehicle probe's wagon, wheel and bogie exist in the train. */
 static ttbi_status check_vehicle_probe(const map_read *m, const case_probe *p)
 {
-    const case_train *tr = &m->c->train;
+    const ttbi_case *c = m->top;
+    const case_train *tr = &c->train;
     char key_path[PATH_LEN];
     int n = vehicle_count(tr), wagon = value_of(m->ld, m->map, "wagon");
     join(key_path, m->path, "wagon");
@@ -171,7 +173,7 @@ static ttbi_status check_vehicle_probe(const map_read *m, const case_probe *p)
 ttbi_status validate_probe(const map_read *m)
 {
     case_probe *p = m->dest;
-    const ttbi_case *c = m->c;
+    const ttbi_case *c = m->top;
     const case_track *tr = &c->track;
     double L = girder_length_m(&c->bridge);
     char key_path[PATH_LEN];
@@ -194,7 +196,8 @@ ttbi_status validate_probe(const map_read *m)
 /* The probe a reference names. */
 ttbi_status read_reference_probe(const map_read *m, const field_spec *f)
 {
-    const case_outputs *o = &m->c->outputs;
+    const ttbi_case *c = m->top;
+    const case_outputs *o = &c->outputs;
     case_reference *r = m->dest;
     char key_path[PATH_LEN], probe[CASE_NAME_MAX];
     int node = value_of(m->ld, m->map, f->key);
@@ -218,7 +221,8 @@ static const char *probe_unit(const case_probe *p)
 ttbi_status read_reference_unit(const map_read *m, const field_spec *f)
 {
     const case_reference *r = m->dest;
-    const case_probe *p = &m->c->outputs.probes[r->probe];
+    const ttbi_case *c = m->top;
+    const case_probe *p = &c->outputs.probes[r->probe];
     char key_path[PATH_LEN];
     int unit = value_of(m->ld, m->map, f->key);
     const char *want = probe_unit(p), *given = yaml_tree_scalar(&m->ld->tree, unit);

@@ -198,13 +198,15 @@ ttbi_status read_name(const loader *ld, int node, const char *path, const char *
     const char *s = yaml_tree_scalar(&ld->tree, node);
     if (s == NULL) return fail_expected(ld, node, path, "a name");
     size_t n = strlen(s);
+    if (n == 0 && extra_chars == NULL)
+        return fail(ld, node, path, "empty name; expected 1 to %d characters", CASE_NAME_MAX - 1);
     if (n == 0)
         return fail(ld, node, path, "empty name; expected 1 to %d characters of [A-Za-z0-9%s]",
                     CASE_NAME_MAX - 1, extra_chars);
     if (n >= CASE_NAME_MAX)
         return fail(ld, node, path, "'%.*s...' is %zu characters long; expected at most %d",
                     QUOTE_MAX, s, n, CASE_NAME_MAX - 1);
-    for (const char *p = s; *p != '\0'; p++) {
+    for (const char *p = s; extra_chars != NULL && *p != '\0'; p++) {
         int letter = (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z');
         int digit = *p >= '0' && *p <= '9';
         if (!letter && !digit && strchr(extra_chars, *p) == NULL)

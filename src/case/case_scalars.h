@@ -26,7 +26,8 @@ ttbi_status read_int(const loader *ld, int node, const char *path, const field_s
 /* The index of the node's word in words. */
 ttbi_status read_choice(const loader *ld, int node, const char *path, const char *const *words,
                         int *out);
-/* A name of 1 to CASE_NAME_MAX - 1 characters of [A-Za-z0-9] and extra_chars. */
+/* A name of 1 to CASE_NAME_MAX - 1 characters of [A-Za-z0-9] and extra_chars (of any characters
+ * if extra_chars is NULL). */
 ttbi_status read_name(const loader *ld, int node, const char *path, const char *extra_chars,
                       char out[CASE_NAME_MAX]);
 /* A text shorter than size characters. */

@@ -7,7 +7,8 @@
  * default, unit, meaning, and where the value is stored: an offset into the mapping's struct),
  * the extra keys of each kind when the mapping has a "kind", and a validate function for what
  * involves several keys.  A list field carries its items' table, item size, count offset and
- * maximum.  A new section of the case is a struct in case.h and a few rows here.
+ * maximum.  A new section of the case is a struct in case.h and a few rows here.  A study
+ * file's tables (study_file.c) are read by the same reader.
  */
 #ifndef TTBI_CASE_SCHEMA_H
 #define TTBI_CASE_SCHEMA_H
@@ -20,13 +21,14 @@ typedef enum {
     V_NUMBER,  /* a finite YAML int or float, stored as double (divided by .si_divisor if > 0) */
     V_INTEGER, /* a YAML int, stored as int */
     V_SEED,    /* a YAML int within .range, stored as unsigned long */
-    V_NAME,    /* 1 to CASE_NAME_MAX - 1 characters of [A-Za-z0-9] and .name_chars */
+    V_NAME,    /* 1 to CASE_NAME_MAX - 1 characters of [A-Za-z0-9] and .name_chars (any if NULL) */
     V_TEXT,    /* a string shorter than .text_size characters */
     V_PATH,    /* a non-empty file path, relative to the case file's directory */
     V_CHOICE,  /* one of .choices, stored as its index (an int), or its word if .text_size > 0 */
     V_FLAGS,   /* a non-empty list of .choices, each at most once: consecutive int flags */
     V_MAP,     /* a mapping described by .sub, its struct at .offset */
-    V_LIST     /* a list of mappings (.sub) or of numbers (.range, .unit) */
+    V_LIST,    /* a list of mappings (.sub) or of numbers (.range, .unit) */
+    V_OVERRIDES /* a mapping of key paths to values, overrides of a case (a study file's set) */
 } value_type;
 
 typedef enum { OPTIONAL, REQUIRED, ONE_OF /* exactly one of this key and .exclusive */ } presence;
@@ -45,7 +47,8 @@ typedef struct map_spec map_spec;
 typedef struct field_spec field_spec;
 
 /* A mapping being read: its node, path, struct, kind (NO_KIND if it has none) and, for a list
- * item, its index; c is the case as read so far. */
+ * item, its index; top is the struct of the document's top level as read so far (the ttbi_case
+ * of a case file, the ttbi_study of a study file). */
 typedef struct {
     const loader *ld;
     int map;
@@ -53,7 +56,7 @@ typedef struct {
     void *dest;
     int kind;
     int index;
-    ttbi_case *c;
+    void *top;
 } map_read;
 
 enum { NO_KIND = -1 };
@@ -82,7 +85,9 @@ struct field_spec {
     int max_items;              /* V_LIST (at least one item if REQUIRED) */
     int flags_present;          /* V_MAP: absent, the struct stays zero (no defaults); given, */
     size_t present_offset;      /* the int at this offset of the struct is set to 1 */
-    /* A key whose value is checked against other keys: read by this function instead. */
+    /* A key whose value is checked against other keys, or stored where no offset reaches (a
+     * study's overrides): read by this function instead, called whether the key is given or
+     * not. */
     ttbi_status (*read)(const map_read *m, const field_spec *f);
 };
 
