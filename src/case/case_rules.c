@@ -3,7 +3,6 @@
  * others (case_schema.h names them; the tables of case_schema.c point at them; the generic
  * reader calls them once a mapping's keys are read).  cases/README.md states each rule.
  */
-#include <stdio.h>
 #include <string.h>
 
 #include "case/case_reader.h"

@@ -6,7 +6,6 @@
 #include "case/case_schema.h"
 
 #include <math.h>
-#include <string.h>
 
 #define KM_H_PER_M_S 3.6
 
