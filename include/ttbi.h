@@ -47,7 +47,8 @@ TTBI_API const char *ttbi_version(void);
     X(TTBI_ERR_SOLVER, -3, "linear solver failure") /* singular matrix */                      \
     X(TTBI_ERR_DIVERGED, -4, "diverged")        /* the response became non-finite, unbounded */ \
     X(TTBI_ERR_IO, -5, "output error")          /* a file could not be read or written */      \
-    X(TTBI_ERR_CANCELLED, -6, "cancelled")      /* the progress callback or observer said stop */
+    X(TTBI_ERR_CANCELLED, -6, "cancelled")      /* the progress callback or observer said stop */ \
+    X(TTBI_ERR_BUSY, -7, "directory in use")    /* another writer holds the output directory */
 
 typedef enum {
 #define TTBI_STATUS_ENUMERATOR(name, value, text) name = value,
@@ -217,8 +218,13 @@ TTBI_API ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, v
  * A run that stops (cancelled, diverged, singular) keeps the history up to its last step and
  * writes a summary with complete: false and the reason; only an output or memory failure leaves
  * no summary.
+ * One writer per directory: with a dir, the run holds dir's lock (the file dir/.ttbi.lock, left
+ * in place) from before its first step to its end; if another run or process holds it, the call
+ * returns TTBI_ERR_BUSY at once, writes nothing and leaves sim as it was.  Having the lock, the
+ * run first removes the files an earlier run left in dir (history, summary, irregularity and
+ * envelope files), so none of them stays beside this run's.
  * Errors: TTBI_ERR_INPUT (NULL sim), TTBI_ERR_DIVERGED, TTBI_ERR_SOLVER, TTBI_ERR_NOMEM,
- * TTBI_ERR_IO, TTBI_ERR_CANCELLED. */
+ * TTBI_ERR_IO, TTBI_ERR_CANCELLED, TTBI_ERR_BUSY. */
 TTBI_API ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
                                   size_t n_overrides, ttbi_progress_fn progress, void *user,
                                   ttbi_error *err);

@@ -3,8 +3,10 @@
  */
 #include "cli_run.h"
 
+#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -61,4 +63,18 @@ int cli_file_exists(const char *dir, const char *name)
     struct stat st;
     snprintf(path, sizeof path, "%s/%s", dir, name);
     return stat(path, &st) == 0;
+}
+
+int cli_temp_file(const char *dir, const char *name, char *path, size_t n)
+{
+    char prefix[256];
+    int len = snprintf(prefix, sizeof prefix, ".%s.", name);
+    DIR *d = opendir(dir);
+    int found = 0;
+    for (struct dirent *e; d != NULL && !found && (e = readdir(d)) != NULL;) {
+        found = !strncmp(e->d_name, prefix, (size_t)len) && strlen(e->d_name) == (size_t)len + 6;
+        if (found && n > 0) snprintf(path, n, "%s/%s", dir, e->d_name);
+    }
+    if (d != NULL) closedir(d);
+    return found;
 }

@@ -17,5 +17,9 @@ int cli_run_output(const char *args, char *out, size_t n);
 int cli_read_file(const char *path, char *buf, size_t n);
 /* Does DIR/NAME exist? */
 int cli_file_exists(const char *dir, const char *name);
+/* Is a temporary file of DIR/NAME there (DIR/.NAME.XXXXXX, the library's unique temporary names:
+ * a file being written, or one left behind)?  1 and its path into path (size n, may be NULL when
+ * n is 0), or 0. */
+int cli_temp_file(const char *dir, const char *name, char *path, size_t n);
 
 #endif

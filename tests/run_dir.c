@@ -8,8 +8,10 @@
 
 void run_dir_remove(const char *dir)
 {
-    static const char *const files[] = {"history.csv", "summary.yaml", "irregularity.csv",
-                                        "irregularity_psd.csv"};
+    static const char *const files[] = {"history.csv",          "summary.yaml",
+                                        "irregularity.csv",     "irregularity_psd.csv",
+                                        "envelope.csv",         "wheel_envelope.csv",
+                                        ".ttbi.lock"};
     char path[512];
     for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
         snprintf(path, sizeof path, "%s/%s", dir, files[i]);

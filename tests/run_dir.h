@@ -4,7 +4,7 @@
 #ifndef TTBI_RUN_DIR_H
 #define TTBI_RUN_DIR_H
 
-/* Remove the files a run writes into dir, then dir itself. */
+/* Remove the files a run writes into dir (its lock file too), then dir itself. */
 void run_dir_remove(const char *dir);
 
 #endif

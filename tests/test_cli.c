@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "assert_close.h"
+#include "cli_run.h"
 
 static char out_dir[64];
 
@@ -118,8 +119,8 @@ static void test_good_run_and_plots(void **state)
     assert_int_equal(ttbi(args, err, sizeof err), 0);
     assert_true(exists(dir, "history.csv"));
     assert_true(exists(dir, "summary.yaml"));
-    assert_false(exists(dir, ".history.csv.tmp"));
-    assert_false(exists(dir, ".summary.yaml.tmp"));
+    assert_false(cli_temp_file(dir, "history.csv", NULL, 0));
+    assert_false(cli_temp_file(dir, "summary.yaml", NULL, 0));
     assert_non_null(strstr(err, "progress: 100 %")); /* stderr is not a TTY: plain lines */
     /* the overrides are recorded in the summary */
     char path[512], text[16384];
@@ -200,7 +201,7 @@ static void test_diverging_run_exits_1_with_partial_outputs(void **state)
     assert_non_null(strstr(err, "diverged at t ="));
     assert_true(exists(dir, "history.csv"));
     assert_true(exists(dir, "summary.yaml"));
-    assert_false(exists(dir, ".history.csv.tmp"));
+    assert_false(cli_temp_file(dir, "history.csv", NULL, 0));
 }
 
 int main(void)

@@ -44,8 +44,8 @@ static double check_stopped_summary(const char *dir, const char *reason)
     if (strstr(next, reason) == NULL) fail_msg("summary.yaml: no reason '%s':\n%s", reason, text);
     const char *at = strstr(text, "\nstopped_at_s: ");
     assert_non_null(at);
-    assert_false(cli_file_exists(dir, ".history.csv.tmp"));
-    assert_false(cli_file_exists(dir, ".summary.yaml.tmp"));
+    assert_false(cli_temp_file(dir, "history.csv", NULL, 0));
+    assert_false(cli_temp_file(dir, "summary.yaml", NULL, 0));
     return strtod(at + 15, NULL);
 }
 
@@ -109,8 +109,7 @@ static long file_size(const char *path)
  * min_bytes (it is stepping), then send signo; the exit status. */
 static int interrupt_run(const char *dir, int signo, long min_bytes)
 {
-    char tmp[512];
-    snprintf(tmp, sizeof tmp, "%s/.history.csv.tmp", dir);
+    char tmp[512] = "";
     pid_t pid = fork();
     if (pid == 0) {
         freopen("/dev/null", "w", stdout);
@@ -120,7 +119,9 @@ static int interrupt_run(const char *dir, int signo, long min_bytes)
     }
     assert_true(pid > 0);
     struct timespec pause = {0, 20000000};
-    for (int i = 0; i < 6000 && file_size(tmp) < min_bytes; i++) nanosleep(&pause, NULL);
+    for (int i = 0; i < 6000 && !(cli_temp_file(dir, "history.csv", tmp, sizeof tmp) &&
+                                  file_size(tmp) >= min_bytes); i++)
+        nanosleep(&pause, NULL);
     kill(pid, signo);
     int status;
     assert_int_equal(waitpid(pid, &status, 0), pid);
@@ -158,10 +159,11 @@ static void test_sigterm_stops_at_the_end_of_a_step(void **state)
 
 static void check_nothing_final(const char *dir)
 {
-    const char *names[] = {"history.csv", "summary.yaml", "irregularity.csv", ".history.csv.tmp",
-                           ".summary.yaml.tmp"};
-    for (size_t i = 0; i < sizeof names / sizeof *names; i++)
+    const char *names[] = {"history.csv", "summary.yaml", "irregularity.csv"};
+    for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
         if (cli_file_exists(dir, names[i])) fail_msg("%s/%s exists", dir, names[i]);
+        if (cli_temp_file(dir, names[i], NULL, 0)) fail_msg("%s/.%s.* exists", dir, names[i]);
+    }
 }
 
 static void test_full_disk_names_the_file_and_leaves_nothing(void **state)

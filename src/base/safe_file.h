@@ -1,8 +1,11 @@
 /*
  * safe_file.h — writing a file so that it is never seen half-written (internal): it is written
- * under a temporary name in the same directory (DIR/.NAME.tmp) and renamed to DIR/NAME when
- * complete (rename is atomic within a directory); on any failure the temporary file is removed
- * and DIR/NAME is left as it was.  Every file the library writes goes through here.
+ * under a temporary name of its own in the same directory (DIR/.NAME.XXXXXX, unique: two writers
+ * of one name, in two processes or two threads, never share a temporary file) and renamed to
+ * DIR/NAME when complete (rename is atomic within a directory: the last writer to finish wins,
+ * and DIR/NAME is always one writer's complete file); on any failure the temporary file is
+ * removed and DIR/NAME is left as it was.  The final file gets the permissions fopen would give
+ * it (0666 less the umask).  Every file the library writes goes through here.
  */
 #ifndef TTBI_SAFE_FILE_H
 #define TTBI_SAFE_FILE_H

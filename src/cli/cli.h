@@ -1,10 +1,12 @@
 /*
  * cli.h — the ttbi command line (the only code that prints).  Exit codes: 0 success, 1 the run
- * failed (diverged, solver or output error), 2 bad input or usage.
+ * failed (diverged, solver or output error), 2 bad input or usage, or the output directory in
+ * use by another ttbi process.
  */
 #ifndef TTBI_CLI_H
 #define TTBI_CLI_H
 
+#include "base/dir_lock.h"
 #include "ttbi.h"
 
 enum { EXIT_OK = 0, EXIT_RUN_FAILED = 1, EXIT_BAD_INPUT = 2 };
@@ -27,6 +29,11 @@ int cli_make_directory(const char *path);
  * other overrides and force is 0; created (exit 1 if it cannot be).  An exit code. */
 int cli_prepare_output_dir(const char *dir, const char *case_name, const char *const *sets,
                            size_t n_sets, int force);
+/* The output directory of a command that writes into it itself (sweep, calibrate): created and
+ * locked for this process (base/dir_lock.h) before anything is written; exit 2 with the holder's
+ * pid when another process holds it, 1 if it cannot be created or locked.  An exit code;
+ * dir_lock_release(lock) at the end. */
+int cli_lock_output_dir(const char *dir, dir_lock *lock);
 
 /* Progress on stderr: a live bar on a TTY, a plain line every 10 % otherwise. */
 typedef struct {

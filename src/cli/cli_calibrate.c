@@ -346,6 +346,12 @@ static int fit_and_write(const calibrate_args *a, const ttbi_record *record)
     ttbi_limits_default(&limits);
     ttbi_status st = ttbi_case_load(a->case_path, a->sets, a->n_sets, &c, &err);
     if (st == TTBI_OK) st = ttbi_case_check_limits(c, &limits, NULL, &err);
+    dir_lock lock = {.fd = -1}; /* one calibration per directory, locked before the fit */
+    int locked = st == TTBI_OK ? cli_lock_output_dir(a->out_dir, &lock) : EXIT_OK;
+    if (locked != EXIT_OK) { /* DIR in use (exit 2, the holder's pid printed) */
+        ttbi_case_free(c);
+        return locked;
+    }
     if (st == TTBI_OK) st = ttbi_calibrate(&spec, &r, &err);
     if (tty) fprintf(stderr, "\n");
     int code = st == TTBI_ERR_INPUT || st == TTBI_ERR_IO ? EXIT_BAD_INPUT : cli_exit_code(st);
@@ -358,6 +364,7 @@ static int fit_and_write(const calibrate_args *a, const ttbi_record *record)
     }
     ttbi_calibration_result_free(&r);
     ttbi_case_free(c);
+    dir_lock_release(&lock);
     return code;
 }
 

@@ -1,9 +1,16 @@
 /*
- * cli_outdir.c — the output directory of `ttbi run` (issue 9): created with its parents; refused
- * when the path is not a directory; and never silently overwritten.  A directory holding results
- * (summary.yaml or history.csv) is reused only if its summary.yaml is of the same case with the
- * same --set overrides — running the same command again gives the same numbers, and a study can
- * redo an interrupted point — or with --force.
+ * cli_outdir.c — the output directory of a command (README "Commands"): created with its
+ * parents; refused when the path is not a directory; and never silently overwritten.  A
+ * directory holding results (summary.yaml or history.csv) is reused only if its summary.yaml is
+ * of the same case with the same --set overrides — running the same command again gives the
+ * same numbers, and a study can redo an interrupted point — or with --force.
+ *
+ * One writer per directory: the check here only reads, and `ttbi run` removes nothing itself.
+ * The library's run takes the directory's lock (base/dir_lock.h) before its first step and only
+ * then removes the previous run's files, so a second `ttbi run` into a directory in use stops
+ * with exit 2 before it has touched anything.  (The command cannot hold the lock itself: a
+ * second lock on one directory fails inside one process too.)  The commands that write DIR
+ * themselves — sweep, calibrate — lock it with cli_lock_output_dir.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -14,9 +21,6 @@
 #include "cli/cli.h"
 
 enum { LINE_MAX_LEN = 2048 };
-
-static const char *const result_files[] = {"history.csv", "summary.yaml", "irregularity.csv",
-                                           "irregularity_psd.csv"};
 
 int cli_make_directory(const char *path)
 {
@@ -100,15 +104,24 @@ int cli_prepare_output_dir(const char *dir, const char *case_name, const char *c
                 "overwrite them\n", dir);
         return EXIT_BAD_INPUT;
     }
-    for (size_t i = 0; holds && i < sizeof result_files / sizeof *result_files; i++) {
-        char path[1200];
-        snprintf(path, sizeof path, "%s/%s", dir, result_files[i]);
-        remove(path); /* no stale file of the run replaced (a sine run has no PSD file) */
-    }
     if (cli_make_directory(dir) != 0) {
         fprintf(stderr, "ttbi: cannot create the output directory '%s': %s\n", dir,
                 strerror(errno));
         return EXIT_RUN_FAILED;
     }
     return EXIT_OK;
+}
+
+int cli_lock_output_dir(const char *dir, dir_lock *lock)
+{
+    lock->fd = -1;
+    if (cli_make_directory(dir) != 0) {
+        fprintf(stderr, "ttbi: cannot create the output directory '%s': %s\n", dir,
+                strerror(errno));
+        return EXIT_RUN_FAILED;
+    }
+    ttbi_error err;
+    ttbi_status st = dir_lock_take(lock, dir, &err);
+    if (st != TTBI_OK) cli_print_error(&err);
+    return cli_exit_code(st);
 }

@@ -169,7 +169,7 @@ void cli_progress_finish(cli_progress *p)
 int cli_exit_code(ttbi_status st)
 {
     if (st == TTBI_OK) return EXIT_OK;
-    return st == TTBI_ERR_INPUT ? EXIT_BAD_INPUT : EXIT_RUN_FAILED;
+    return st == TTBI_ERR_INPUT || st == TTBI_ERR_BUSY ? EXIT_BAD_INPUT : EXIT_RUN_FAILED;
 }
 
 void cli_print_error(const ttbi_error *err)

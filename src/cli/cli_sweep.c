@@ -4,7 +4,8 @@
  * by Open MPI ranks; complete points are skipped, so an interrupted study resumes; a failing
  * point is reported and the others go on.  Then the tables (cli_sweep_results.c).
  *
- * Exit status: 0 every point complete; 1 some point failed (the count is printed); 2 a bad study;
+ * Exit status: 0 every point complete; 1 some point failed (the count is printed); 2 a bad study
+ * or DIR in use by another sweep (its pid printed);
  * 130 / 143 interrupted by SIGINT / SIGTERM (running points stop at the end of their step and
  * are re-run on resume).
  */
@@ -194,19 +195,24 @@ int cli_sweep(const char *study_path, const char *dir, long jobs, int mpi,
     cli_signals_install();
     sweep_counts counts = {0};
     int code = EXIT_OK, rank = 0;
-    if (mpi) code = sweep_run_mpi(s, dir, make_dir, &counts, &rank);
-    else {
+    /* One sweep per directory, DIR locked before anything is written (MPI: by rank 0, the writer
+     * of the tables): a second sweep into DIR stops at once with exit 2.  Two sweeps sharing the
+     * points exactly would need a lock per point and a single writer of the tables. */
+    dir_lock lock = {.fd = -1};
+    if (mpi) code = sweep_run_mpi(s, dir, make_dir, &counts, &rank, &lock);
+    else if ((code = cli_lock_output_dir(dir, &lock)) == EXIT_OK) {
         printf("study %s: %zu points, %ld worker process%s\n", ttbi_study_name(s),
                ttbi_study_point_count(s), jobs > 0 ? jobs : default_jobs(),
                (jobs > 0 ? jobs : default_jobs()) == 1 ? "" : "es");
         code = run_local(s, dir, jobs > 0 ? jobs : default_jobs(), make_dir, &counts);
     }
-    if (rank != 0) { /* an MPI worker: rank 0 reports */
+    if (lock.fd < 0) { /* an MPI worker (rank 0 reports), or DIR in use */
         ttbi_study_free(s);
         return code;
     }
     if (code == EXIT_OK && !cli_signal_received() && counts.not_run == 0)
         code = sweep_results_write(s, dir);
+    dir_lock_release(&lock);
     printf("sweep: %zu points run, %zu skipped (complete already), %zu failed, %zu not run\n",
            counts.run, counts.skipped, counts.failed, counts.not_run);
     ttbi_study_free(s);

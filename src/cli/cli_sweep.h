@@ -55,8 +55,9 @@ int sweep_results_write(const ttbi_study *s, const char *dir);
 
 /* The study run under Open MPI (`--mpi`): rank 0 hands points one at a time to the other ranks
  * as they become free (alone, it runs them itself).  An exit code; *rank is this process's rank
- * (only rank 0's counts are filled and only rank 0 writes the tables). */
+ * (only rank 0's counts are filled and only rank 0 writes the tables; only rank 0 locks DIR,
+ * into *lock: exit 2 for all ranks when DIR is in use). */
 int sweep_run_mpi(const ttbi_study *s, const char *dir, int (*make_dir)(const char *),
-                  sweep_counts *counts, int *rank);
+                  sweep_counts *counts, int *rank, dir_lock *lock);
 
 #endif

@@ -85,7 +85,7 @@ static int run_alone(const ttbi_study *s, const char *dir, int (*make_dir)(const
 }
 
 int sweep_run_mpi(const ttbi_study *s, const char *dir, int (*make_dir)(const char *),
-                  sweep_counts *counts, int *rank)
+                  sweep_counts *counts, int *rank, dir_lock *lock)
 {
     int n_ranks = 1;
     if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
@@ -94,8 +94,10 @@ int sweep_run_mpi(const ttbi_study *s, const char *dir, int (*make_dir)(const ch
     }
     MPI_Comm_rank(MPI_COMM_WORLD, rank);
     MPI_Comm_size(MPI_COMM_WORLD, &n_ranks);
-    int code;
-    if (*rank == 0) {
+    int code = EXIT_OK;
+    if (*rank == 0 && (code = cli_lock_output_dir(dir, lock)) != EXIT_OK) {
+        if (n_ranks > 1) MPI_Abort(MPI_COMM_WORLD, code); /* the other ranks wait for points */
+    } else if (*rank == 0) {
         printf("study %s: %zu points, %d MPI rank%s (%d running points)\n", ttbi_study_name(s),
                ttbi_study_point_count(s), n_ranks, n_ranks == 1 ? "" : "s",
                n_ranks > 1 ? n_ranks - 1 : 1);

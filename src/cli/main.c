@@ -3,7 +3,9 @@
  * irregularity; crosscheck, sweep, calibrate and plot are dispatched to cli_crosscheck.c,
  * cli_sweep.c, cli_calibrate.c and cli_plot.c.  Parses the command line, loads the case (with
  * --set overrides) and checks its size against the limits (--max-memory, --max-dof-steps) before
- * touching any output directory, and maps library statuses to exit codes (cli.h).  A case (or
+ * touching any output directory, and maps library statuses to exit codes (cli.h); a run into a
+ * directory another process writes into is refused by the library before its first step
+ * (cli_outdir.c says why the command does not lock it itself).  A case (or
  * study) named without a directory that is not in the working directory is looked for among the
  * shipped ones (TTBI_CASES_DIR: the checkout's cases/, or the installed ones).
  */
@@ -82,7 +84,8 @@ static void usage(FILE *f)
             "          default half the physical memory) and --max-dof-steps N (default 1e12)\n"
             "          refuse a case whose estimated size exceeds them\n"
             "\n"
-            "exit status: 0 success, 1 the run failed, 2 bad input or usage,\n"
+            "exit status: 0 success, 1 the run failed, 2 bad input or usage, or DIR in use by\n"
+            "             another ttbi process (one writer per directory),\n"
             "             130 / 143 interrupted by SIGINT / SIGTERM (partial results kept)\n"
             "case format: cases/README.md; a CASE.yaml named without a directory and not in\n"
             "the working directory is taken from the shipped cases in " TTBI_CASES_DIR "\n");
@@ -255,6 +258,10 @@ static int run_into(const cli_args *a, const ttbi_case *c, ttbi_sim *sim)
     ttbi_status st = ttbi_sim_run(sim, a->out_dir, a->sets, a->n_sets, cli_progress_update, &prog,
                                   &err);
     cli_progress_finish(&prog);
+    if (st == TTBI_ERR_BUSY) { /* refused before its first step: nothing to report */
+        cli_print_error(&err);
+        return EXIT_BAD_INPUT;
+    }
     if (st == TTBI_OK) {
         cli_report_run(sim);
         printf("wrote %s/history.csv and %s/summary.yaml\n", a->out_dir, a->out_dir);

@@ -5,6 +5,7 @@
 #include "output/output.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "base/error.h"
@@ -104,6 +105,17 @@ static void write_references(FILE *f, const summary_content *s)
                 100.0 * (p->abs_max - r->value) / r->value);
         write_yaml_string(f, r->source);
         fprintf(f, "}\n");
+    }
+}
+
+void output_remove_previous(const char *dir)
+{
+    static const char *const names[] = {"history.csv",          "summary.yaml",
+                                        "irregularity.csv",     "irregularity_psd.csv",
+                                        "envelope.csv",         "wheel_envelope.csv"};
+    for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+        char path[1200];
+        if (snprintf(path, sizeof path, "%s/%s", dir, names[i]) < (int)sizeof path) remove(path);
     }
 }
 

@@ -40,4 +40,10 @@ ttbi_status irregularity_write_files(const ttbi_case *c, const irregularity *irr
 
 ttbi_status summary_write(const char *dir, const summary_content *s, ttbi_error *err);
 
+/* Remove the files an earlier run left in dir (history, summary, irregularity and envelope
+ * files; those missing are no matter).  A run does this, holding dir's lock, before it writes,
+ * so no file of another run stays beside its own (a sine irregularity writes no PSD file, a run
+ * without checks no envelope). */
+void output_remove_previous(const char *dir);
+
 #endif

@@ -12,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "base/dir_lock.h"
 #include "base/error.h"
 #include "base/safe_file.h"
 #include "solve/ida_integrator.h"
@@ -399,10 +400,12 @@ static ttbi_status start_over(ttbi_sim *sim, ttbi_error *err)
 }
 
 /* The outcome of a call on sim: kept in the handle, given to the caller (if err is not NULL);
- * any failure but a cancellation or a refused argument leaves only a run to start over. */
+ * any failure but a cancellation, a refused argument or a directory in use leaves only a run to
+ * start over. */
 static ttbi_status keep_outcome(ttbi_sim *sim, ttbi_status status, ttbi_error *err)
 {
-    if (status != TTBI_OK && status != TTBI_ERR_CANCELLED && status != TTBI_ERR_INPUT)
+    if (status != TTBI_OK && status != TTBI_ERR_CANCELLED && status != TTBI_ERR_INPUT &&
+        status != TTBI_ERR_BUSY)
         sim->failed = 1;
     if (err != NULL) *err = sim->error;
     return status;
@@ -480,7 +483,12 @@ ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *over
 {
     if (sim == NULL) return null_sim("ttbi_sim_run", err);
     error_clear(&sim->error);
-    ttbi_status status = run(sim, dir, overrides_used, n_overrides, progress, user, &sim->error);
+    dir_lock lock = {.fd = -1}; /* one writer per directory (base/dir_lock.h), for the whole run */
+    ttbi_status status = dir ? dir_lock_take(&lock, dir, &sim->error) : TTBI_OK;
+    if (status == TTBI_OK && dir) output_remove_previous(dir);
+    if (status == TTBI_OK)
+        status = run(sim, dir, overrides_used, n_overrides, progress, user, &sim->error);
+    dir_lock_release(&lock);
     return keep_outcome(sim, status, err);
 }
 
