@@ -347,12 +347,14 @@ static int fit_and_write(const calibrate_args *a, const ttbi_record *record)
     ttbi_status st = ttbi_case_load(a->case_path, a->sets, a->n_sets, &c, &err);
     if (st == TTBI_OK) st = ttbi_case_check_limits(c, &limits, NULL, &err);
     dir_lock lock = {.fd = -1}; /* one calibration per directory, locked before the fit */
+    int existed = access(a->out_dir, F_OK) == 0;
     int locked = st == TTBI_OK ? cli_lock_output_dir(a->out_dir, &lock) : EXIT_OK;
     if (locked != EXIT_OK) { /* DIR in use (exit 2, the holder's pid printed) */
         ttbi_case_free(c);
         return locked;
     }
     if (st == TTBI_OK) st = ttbi_calibrate(&spec, &r, &err);
+    if (st != TTBI_OK && !existed) cli_unlock_new_output_dir(a->out_dir, &lock); /* nothing in it */
     if (tty) fprintf(stderr, "\n");
     int code = st == TTBI_ERR_INPUT || st == TTBI_ERR_IO ? EXIT_BAD_INPUT : cli_exit_code(st);
     if (st != TTBI_OK) cli_print_error(&err);

@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
 
@@ -124,4 +125,13 @@ int cli_lock_output_dir(const char *dir, dir_lock *lock)
     ttbi_status st = dir_lock_take(lock, dir, &err);
     if (st != TTBI_OK) cli_print_error(&err);
     return cli_exit_code(st);
+}
+
+void cli_unlock_new_output_dir(const char *dir, dir_lock *lock)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/.ttbi.lock", dir);
+    remove(path);
+    dir_lock_release(lock);
+    rmdir(dir); /* only if nothing else is there */
 }
