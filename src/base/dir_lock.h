@@ -5,8 +5,8 @@
  * process can name it.
  *
  * A process that ends in any way (even SIGKILL) releases its lock with its last descriptor, so a
- * lock file left behind is no obstacle: only a living holder refuses.  The lock file is never
- * removed (unlinking it would race with a process opening it to lock).  flock locks belong to
+ * lock file left behind is no obstacle: only a living holder refuses.  Releasing does not remove
+ * the lock file (unlinking it would race with a process opening it to lock).  flock locks belong to
  * the open file: a second dir_lock_take on the same directory fails also inside one process —
  * two simulations in two threads into one directory are refused just like two processes.  Forked
  * children share the parent's lock (harmless: they end before it, or keep DIR locked while they

@@ -36,8 +36,8 @@ int cli_prepare_output_dir(const char *dir, const char *case_name, const char *c
 int cli_lock_output_dir(const char *dir, dir_lock *lock);
 /* Undo cli_lock_output_dir for a directory it created when the command then fails before
  * writing anything (bad input found late): the lock file removed, the lock released, the empty
- * directory removed, so that bad input leaves nothing.  (Removing a lock file races with a process opening it: only
- * for a directory this command has just created, in the moment before it found the input bad.) */
+ * directory removed, so that bad input leaves nothing.  (Removing a lock file races with a
+ * process opening it; here only for a directory this command has just created.) */
 void cli_unlock_new_output_dir(const char *dir, dir_lock *lock);
 
 /* Progress on stderr: a live bar on a TTY, a plain line every 10 % otherwise. */

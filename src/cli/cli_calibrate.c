@@ -354,7 +354,8 @@ static int fit_and_write(const calibrate_args *a, const ttbi_record *record)
         return locked;
     }
     if (st == TTBI_OK) st = ttbi_calibrate(&spec, &r, &err);
-    if (st != TTBI_OK && !existed) cli_unlock_new_output_dir(a->out_dir, &lock); /* nothing in it */
+    if (st != TTBI_OK && lock.fd >= 0 && !existed) /* nothing was written into it */
+        cli_unlock_new_output_dir(a->out_dir, &lock);
     if (tty) fprintf(stderr, "\n");
     int code = st == TTBI_ERR_INPUT || st == TTBI_ERR_IO ? EXIT_BAD_INPUT : cli_exit_code(st);
     if (st != TTBI_OK) cli_print_error(&err);
