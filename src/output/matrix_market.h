@@ -8,7 +8,7 @@
  *   vector: "%%MatrixMarket matrix array real general", then "n 1", then one value a line.
  *
  * Values are written with 17 significant digits, so a reader gets back the same doubles.
- * Each file is a safe_file (base/safe_file.h): written as DIR/.NAME.tmp and renamed to PATH
+ * Each file is a safe_file (base/safe_file.h): written as DIR/.NAME.XXXXXX and renamed to PATH
  * when complete.  Nothing is printed; a failure to open or write fills err and returns
  * TTBI_ERR_IO, removes the temporary file and leaves PATH as it was.
  */
