@@ -394,6 +394,18 @@ TTBI_API ttbi_status ttbi_irregularity_write(const ttbi_case *c, const char *dir
 TTBI_API ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *freq_Hz, int *vertical,
                                        size_t *n_out, const char *dir, ttbi_error *err);
 
+/* ---- filters ------------------------------------------------------------------------------- */
+
+/* Low-pass x[0], x[stride], … (n samples, dt_s apart) in place at cutoff_Hz without phase shift:
+ * the second-order Butterworth section of the filtered probes (bilinear transform, cut-off
+ * pre-warped) run forward and then backward, each pass starting from the steady state of its
+ * first sample, so the magnitude is the section's |H|² (½ at the cut-off, −24 dB per octave
+ * beyond) and a constant stays that constant.  A cut-off at or above the Nyquist frequency
+ * 1 / (2 dt_s), or n < 2, leaves x unchanged.  Errors: TTBI_ERR_INPUT for x NULL with n > 0,
+ * stride 0, cutoff_Hz or dt_s not positive and finite.  Thread-safe. */
+TTBI_API ttbi_status ttbi_lowpass_zero_phase(double *x, size_t n, size_t stride, double cutoff_Hz,
+                                             double dt_s, ttbi_error *err);
+
 /* ---- calibration ---------------------------------------------------------------------------- */
 
 /*

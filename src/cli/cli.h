@@ -57,10 +57,6 @@ typedef struct {
 int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets, const char *dir,
                    const crosscheck_tolerances *tol, const ttbi_limits *limits);
 
-/* Low-pass x[0], x[stride], … (n samples every dt_s) at fc_Hz, forward and backward (zero phase;
- * cli_lowpass.c).  Unchanged if fc_Hz is not below the Nyquist frequency. */
-void cli_lowpass_zero_phase(double *x, long n, long stride, double fc_Hz, double dt_s);
-
 /* `ttbi sweep`: the points of a study into DIR (cli_sweep.c); jobs <= 0 means one worker per
  * core; mpi != 0 hands the points to Open MPI ranks instead.  An exit code. */
 int cli_sweep(const char *study_path, const char *dir, long jobs, int mpi,

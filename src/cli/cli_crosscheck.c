@@ -10,9 +10,9 @@
  * neither resolves (−15.6 % on the moving force over a beam).  Both histories are filtered at
  * f_c = 1 / (60 Δt), Δt the output step — 16.7 Hz at 1 ms, where Newmark's period error
  * (ωΔt)²/12 is 0.09 %, so that an undamped mode at f_c drifts by less than 0.1 % of a period per
- * period — zero-phase (cli_lowpass.c); the raw rows are printed beside them.  At 1 / (20 Δt)
- * (50 Hz) the moving force's third mode (43 Hz), undamped, drifts 84° over the crossing and the
- * RMS difference was 9.5 %.
+ * period — zero-phase (ttbi_lowpass_zero_phase); the raw rows are printed beside them.  At
+ * 1 / (20 Δt) (50 Hz) the moving force's third mode (43 Hz), undamped, drifts 84° over the
+ * crossing and the RMS difference was 9.5 %.
  */
 #include <errno.h>
 #include <math.h>
@@ -167,6 +167,19 @@ static int run_one(const char *case_path, const char *const *sets, size_t n_sets
 
 /* The table of the two runs' histories (low-passing their accelerations in place); an exit
  * code. */
+/* Column c of h low-passed in place, zero-phase; unchanged without an output step (fc_Hz 0).
+ * 1 if the filter refused it (said on stderr), else 0. */
+static int lowpass_column(history *h, int c, double fc_Hz, double dt_s)
+{
+    if (!(fc_Hz > 0.0)) return 0;
+    ttbi_error err;
+    if (ttbi_lowpass_zero_phase(h->values + c, (size_t)h->n_rows, (size_t)h->n_columns, fc_Hz,
+                                dt_s, &err) == TTBI_OK)
+        return 0;
+    cli_print_error(&err);
+    return 1;
+}
+
 static int compare(history *a, history *b, const ttbi_stats *s_newmark, const ttbi_stats *s_ida,
                    const crosscheck_tolerances *tol)
 {
@@ -189,8 +202,7 @@ static int compare(history *a, history *b, const ttbi_stats *s_newmark, const tt
     for (int c = 0; c < a->n_columns; c++) {
         bad += compare_column(a, b, c, tol, 0);
         if (!is_acceleration(a->names[c])) continue;
-        cli_lowpass_zero_phase(a->values + c, a->n_rows, a->n_columns, fc_Hz, dt_s);
-        cli_lowpass_zero_phase(b->values + c, b->n_rows, b->n_columns, fc_Hz, dt_s);
+        bad += lowpass_column(a, c, fc_Hz, dt_s) + lowpass_column(b, c, fc_Hz, dt_s);
         bad += compare_column(a, b, c, tol, 1);
     }
     printf("%s\n", bad ? "crosscheck: FAILED" : "crosscheck: the two integrators agree");

@@ -1,37 +1,13 @@
 /*
  * probes.c — evaluating the named outputs of a case on the state vectors and tracking their
- * extremes; the optional acceleration low-pass is a causal second-order Butterworth filter.
+ * extremes; the optional acceleration low-pass is the causal second-order Butterworth filter of
+ * lowpass.c.
  */
 #include "output/probes.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-
-void lowpass_init(lowpass *f, double cutoff_Hz, double sample_dt_s)
-{
-    memset(f, 0, sizeof *f);
-    if (cutoff_Hz <= 0.0 || cutoff_Hz >= 0.5 / sample_dt_s) return; /* none, or above Nyquist */
-    double K = tan(M_PI * cutoff_Hz * sample_dt_s), q = M_SQRT2;
-    double norm = 1.0 / (1.0 + q * K + K * K);
-    f->b0 = K * K * norm;
-    f->b1 = 2.0 * f->b0;
-    f->b2 = f->b0;
-    f->a1 = 2.0 * (K * K - 1.0) * norm;
-    f->a2 = (1.0 - q * K + K * K) * norm;
-    f->active = 1;
-}
-
-double lowpass_step(lowpass *f, double x)
-{
-    if (!f->active) return x;
-    double y = f->b0 * x + f->b1 * f->x1 + f->b2 * f->x2 - f->a1 * f->y1 - f->a2 * f->y2;
-    f->x2 = f->x1;
-    f->x1 = x;
-    f->y2 = f->y1;
-    f->y1 = y;
-    return y;
-}
 
 static const char *unit_of(const case_probe *p, const char **suffix)
 {

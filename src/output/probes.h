@@ -8,12 +8,7 @@
 #define TTBI_PROBES_H
 
 #include "assemble/system.h"
-
-typedef struct {
-    double b0, b1, b2, a1, a2; /* biquad coefficients (a0 = 1) */
-    double x1, x2, y1, y2;     /* past inputs and outputs */
-    int active;
-} lowpass;
+#include "output/lowpass.h"
 
 typedef struct {
     const case_probe *spec;
@@ -31,9 +26,5 @@ void probes_init(probe *p, const case_outputs *out, const coupled_system *s, dou
 /* Evaluate probe p on state (x, v, a), filter it, record its extremes at time t, return it. */
 double probe_sample(probe *p, const coupled_system *s, const double *x, const double *v,
                     const double *a, double t_s);
-
-/* Second-order Butterworth low-pass by the bilinear transform (prewarped cut-off). */
-void lowpass_init(lowpass *f, double cutoff_Hz, double sample_dt_s);
-double lowpass_step(lowpass *f, double x);
 
 #endif
