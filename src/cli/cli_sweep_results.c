@@ -8,13 +8,15 @@
  *                        standard deviation, min, 5th, 50th and 95th percentile (linear between
  *                        order statistics) and max;
  * and the same statistics printed.  The numbers of sweep.csv are copied from the summaries as
- * written, so the file is the same whichever runner (or how many workers) produced them.
+ * written, so the file is the same whichever runner (or how many workers) produced them.  Both
+ * are written as the library writes its files (base/safe_file.h: never seen half-written).
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/safe_file.h"
 #include "cli/cli_sweep.h"
 
 typedef struct {
@@ -47,24 +49,20 @@ static void put_field(FILE *f, const char *text)
     fputc('"', f);
 }
 
-/* ---- files written under a temporary name -------------------------------------------------- */
-
-static FILE *open_tmp(const char *dir, const char *name, char *tmp, char *final, size_t size)
+/* DIR/NAME written under a temporary name (the library's safe file), renamed when complete. */
+static int open_table(const char *dir, const char *name, safe_file *f)
 {
-    snprintf(final, size, "%s/%s", dir, name);
-    snprintf(tmp, size, "%s/.%s.tmp", dir, name);
-    FILE *f = fopen(tmp, "w");
-    if (f == NULL) perror(final);
-    return f;
+    ttbi_error err;
+    if (safe_file_open(f, dir, name, &err) == TTBI_OK) return EXIT_OK;
+    cli_print_error(&err);
+    return EXIT_RUN_FAILED;
 }
 
-static int commit(FILE *f, const char *tmp, const char *final)
+static int commit_table(safe_file *f)
 {
-    int failed = ferror(f) != 0;
-    failed |= fclose(f) != 0;
-    if (!failed && rename(tmp, final) == 0) return EXIT_OK;
-    fprintf(stderr, "ttbi: cannot write %s\n", final);
-    remove(tmp);
+    ttbi_error err;
+    if (safe_file_commit(f, &err) == TTBI_OK) return EXIT_OK;
+    cli_print_error(&err);
     return EXIT_RUN_FAILED;
 }
 
@@ -135,9 +133,9 @@ static int read_points(sweep_table *t, run_summary *scratch)
 
 static int write_sweep_csv(sweep_table *t, run_summary *r)
 {
-    char tmp[1200], final[1200];
-    FILE *f = open_tmp(t->dir, "sweep.csv", tmp, final, sizeof tmp);
-    if (f == NULL) return EXIT_RUN_FAILED;
+    safe_file out;
+    if (open_table(t->dir, "sweep.csv", &out) != EXIT_OK) return EXIT_RUN_FAILED;
+    FILE *f = out.file;
     write_header(f, t);
     size_t np = (size_t)t->header.n_probes;
     for (size_t p = 0; p < ttbi_study_point_count(t->s); p++) {
@@ -146,7 +144,7 @@ static int write_sweep_csv(sweep_table *t, run_summary *r)
         for (size_t i = 0; i < np; i++)
             t->abs_max[p * np + i] = got ? strtod(got->probes[i].abs_max, NULL) : NAN;
     }
-    return commit(f, tmp, final);
+    return commit_table(&out);
 }
 
 /* ---- statistics over the seeds ------------------------------------------------------------- */
@@ -219,9 +217,9 @@ static void write_stats_header(FILE *f, const sweep_table *t)
 
 static int write_stats_csv(const sweep_table *t, double *scratch)
 {
-    char tmp[1200], final[1200];
-    FILE *f = open_tmp(t->dir, "sweep_stats.csv", tmp, final, sizeof tmp);
-    if (f == NULL) return EXIT_RUN_FAILED;
+    safe_file out;
+    if (open_table(t->dir, "sweep_stats.csv", &out) != EXIT_OK) return EXIT_RUN_FAILED;
+    FILE *f = out.file;
     write_stats_header(f, t);
     size_t n_seeds = ttbi_study_seed_count(t->s);
     for (size_t g = 0; g < ttbi_study_group_count(t->s); g++) {
@@ -235,7 +233,7 @@ static int write_stats_csv(const sweep_table *t, double *scratch)
         }
         fputc('\n', f);
     }
-    return commit(f, tmp, final);
+    return commit_table(&out);
 }
 
 /* ---- the printed table --------------------------------------------------------------------- */
