@@ -46,8 +46,10 @@ int cli_calibrate(int argc, char **argv);
 /* The figures of a study directory (sweep.csv, sweep_stats.csv, points/); an exit code. */
 int cli_plot_study(const char *dir);
 /* gnuplot on plots/SCRIPT.gp with dir, plots and extra_vars ("a='x'; b=2") set: 0 on success,
- * −1 if gnuplot is missing, 1 if it failed. */
+ * −1 if gnuplot is missing, 1 if it failed (cli_gnuplot.c).  cli_plots_dir() is the directory of
+ * the scripts. */
 int cli_gnuplot(const char *dir, const char *script, const char *extra_vars);
+const char *cli_plots_dir(void);
 
 /* `ttbi crosscheck`: Newmark and IDA on the same case into DIR/newmark and DIR/ida, compared;
  * tolerances in % (of the Newmark peak); an exit code. */

@@ -1,26 +1,19 @@
 /*
  * cli_plot.c — `ttbi plot DIR`: renders the gnuplot scripts of plots/ off-screen (pngcairo) from
  * a run's CSV files.  A script runs only when the files and columns it needs are there.  A study
- * directory (one with sweep.csv) has figures of its own (cli_plot_study.c).  With --measured, a
+ * directory (one with sweep.csv) has figures of its own (cli_plot_study.c); both draw through
+ * cli_gnuplot.c.  With --measured, a
  * record's columns (named as in history.csv) are drawn over the run's, its t_s shifted by the
  * time_shift_s of the calibration the run came from (DIR/calibration.yaml or
  * DIR/../calibration.yaml, else 0).
  */
 #include <errno.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "cli/cli.h"
-
-extern char **environ;
-
-#ifndef TTBI_PLOTS_DIR
-#define TTBI_PLOTS_DIR "plots"
-#endif
 
 typedef struct {
     const char *script, *file;
@@ -57,29 +50,6 @@ static int has_columns(const char *dir, const plot_spec *p)
         ok = found;
     }
     return ok;
-}
-
-static const char *plots_dir(void)
-{
-    const char *env = getenv("TTBI_PLOTS_DIR");
-    return env && *env ? env : TTBI_PLOTS_DIR;
-}
-
-int cli_gnuplot(const char *dir, const char *script, const char *extra_vars)
-{
-    char vars[8192], path[1200];
-    snprintf(vars, sizeof vars, "dir='%s'; plots='%s'; %s", dir, plots_dir(), extra_vars);
-    snprintf(path, sizeof path, "%s/%s.gp", plots_dir(), script);
-    const char *gnuplot = getenv("TTBI_GNUPLOT") ? getenv("TTBI_GNUPLOT") : "gnuplot";
-    char *argv[] = {(char *)gnuplot, "-e", vars, path, NULL};
-    pid_t pid;
-    int rc = posix_spawnp(&pid, gnuplot, NULL, NULL, argv, environ);
-    if (rc == ENOENT) return -1;
-    if (rc != 0) return 1;
-    int status;
-    if (waitpid(pid, &status, 0) < 0) return 1;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return -1;
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
 }
 
 /* time_shift_s of DIR/calibration.yaml or DIR/../calibration.yaml; 0 without one. */
@@ -143,7 +113,7 @@ int cli_plot(const char *dir, const char *measured)
             printf("wrote %s/%s.png\n", dir, plots[i].script);
             drawn++;
         } else {
-            fprintf(stderr, "ttbi: gnuplot failed on %s/%s.gp\n", plots_dir(), plots[i].script);
+            fprintf(stderr, "ttbi: gnuplot failed on %s/%s.gp\n", cli_plots_dir(), plots[i].script);
             failed++;
         }
     }

@@ -1,8 +1,9 @@
 /*
  * cli_sweep.h — `ttbi sweep`, the runner of a study (cases/README.md, "Study files"), shared by
- * its parts: the local runner of worker processes (cli_sweep.c), the Open MPI runner
- * (cli_sweep_mpi.c), the point summaries read back (cli_summary.c) and the tables written
- * from them (cli_sweep_results.c).
+ * its parts: the command and its local runner of worker processes (cli_sweep.c), the Open MPI
+ * runner (cli_sweep_mpi.c), one point run and checked (cli_sweep_point.c, which the others
+ * call), the point summaries read back (cli_summary.c) and the tables written from them
+ * (cli_sweep_results.c).
  *
  * Layout of DIR: points/NNNN/ (history.csv, summary.yaml and the irregularity of point NNNN),
  * sweep.csv (one row per point), sweep_stats.csv (with seeds: statistics of each probe's
