@@ -58,8 +58,10 @@ int cli_calibrate(int argc, char **argv);
 /* The figures of a study directory (sweep.csv, sweep_stats.csv, points/); an exit code. */
 int cli_plot_study(const char *dir);
 /* gnuplot on plots/SCRIPT.gp with dir, plots and extra_vars ("a='x'; b=2") set: 0 on success,
- * −1 if gnuplot is missing, 1 if it failed. */
+ * −1 if gnuplot is missing, 1 if it failed (cli_gnuplot.c).  cli_plots_dir() is the directory of
+ * the scripts. */
 int cli_gnuplot(const char *dir, const char *script, const char *extra_vars);
+const char *cli_plots_dir(void);
 
 /* `ttbi crosscheck`: Newmark and IDA on the same case into DIR/newmark and DIR/ida, compared;
  * tolerances in % (of the Newmark peak); an exit code. */
@@ -68,10 +70,6 @@ typedef struct {
 } crosscheck_tolerances;
 int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets, const char *dir,
                    const crosscheck_tolerances *tol, const ttbi_limits *limits);
-
-/* Low-pass x[0], x[stride], … (n samples every dt_s) at fc_Hz, forward and backward (zero phase;
- * cli_lowpass.c).  Unchanged if fc_Hz is not below the Nyquist frequency. */
-void cli_lowpass_zero_phase(double *x, long n, long stride, double fc_Hz, double dt_s);
 
 /* `ttbi sweep`: the points of a study into DIR (cli_sweep.c); jobs <= 0 means one worker per
  * core; mpi != 0 hands the points to Open MPI ranks instead.  An exit code. */
