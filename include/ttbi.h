@@ -2,9 +2,40 @@
  * ttbi.h — the embedding API of ttbi, a coupled train–track–bridge dynamics solver.
  *
  * Everything that is not in this header is internal.  The library keeps no global mutable state:
- * every object is created and freed by its owner, two simulations in two threads do not interfere.
- * No function exits, aborts or prints; each returns a ttbi_status (0 ok, < 0 error) and, on error,
- * fills the caller's ttbi_error with a message and, for input errors, the file, line and column.
+ * every object is created and freed by its owner; two simulations in two threads do not
+ * interfere.  No function exits, aborts or prints.
+ *
+ * The contract, kept by every function of this header:
+ *  1. Two kinds of function.  A function that can fail returns a ttbi_status (TTBI_OK = 0, an
+ *     error < 0) and takes `ttbi_error *err` as its last parameter (err may be NULL): on failure
+ *     it fills err with a message and, for input errors, the file, line and column; on success
+ *     it clears it.  Every function that fills a caller's struct or array is of this kind.
+ *     A function that cannot fail (free, counts, names, times, version, status names) returns
+ *     its value directly, and its comment says what a NULL handle or an index beyond the count
+ *     gives.
+ *  2. NULL, the same everywhere.  Free functions: NULL is harmless.  Status functions: a NULL
+ *     handle or a NULL required pointer is TTBI_ERR_INPUT with the message "FUNCTION: NAME is
+ *     NULL" ("ttbi_sim_stats: sim is NULL").  For a NULL handle count getters give 0, string
+ *     getters NULL, time getters NAN.  An index beyond the count: string getters give NULL,
+ *     status functions TTBI_ERR_INPUT with a message naming the index and the count.
+ *  3. Errors are kept: in the caller's err of every failing call; a simulation also keeps the
+ *     outcome of its last ttbi_sim_run or ttbi_sim_advance (ttbi_sim_last_error), so that a
+ *     host that passed err = NULL can still read the message.
+ *  4. Limits are named constants: TTBI_MAX_OVERRIDES, TTBI_FIT_MAX_KEYS, TTBI_FIT_MAX_COLUMNS.
+ *  5. Versioning.  Within a major version (libttbi.so.MAJOR) a minor version only adds: new
+ *     functions, new statuses at the end of TTBI_STATUS_LIST, new members at the end of growable
+ *     structs; it never removes or changes a function's signature or meaning, a status value or
+ *     a member.  A patch version changes no declaration.  Before 1.0 a minor version may break
+ *     this (and the README says so); from 0.3.0 on it is kept.
+ *  6. Growable structs (marked "growable": the caller allocates, the library fills or reads
+ *     them) begin with `size_t size`, which the caller sets to the size of the struct as its
+ *     ttbi.h declares it:   ttbi_stats st = {.size = sizeof st};
+ *     The library touches only the first size bytes.  An output is filled whole inside the
+ *     library and its first size bytes are copied out (size stays as the caller set it); an
+ *     input's first size bytes are copied over a zeroed struct, so a member the caller's header
+ *     does not know is 0, its default.  A size below the struct's size in 0.3.0 or above this
+ *     library's is TTBI_ERR_INPUT ("ttbi_stats.size is N; this library expects M..K (built
+ *     against another ttbi.h?)").  Structs marked "frozen" never change within a major version.
  *
  * Units: SI throughout (m, kg, s, N, Pa); names carry their unit (speed_m_s, dt_s).
  */
@@ -23,10 +54,10 @@ extern "C" {
 #define TTBI_API
 #endif
 
-/* The version of this header; ttbi_version() is the library's, at run time.  Within one
- * major version the ABI only grows (libttbi.so.MAJOR). */
+/* The version of this header (the contract's point 5); ttbi_version() is the library's, at run
+ * time. */
 #define TTBI_VERSION_MAJOR 0
-#define TTBI_VERSION_MINOR 2
+#define TTBI_VERSION_MINOR 3
 #define TTBI_VERSION_PATCH 0
 #define TTBI_VERSION_STRING_(x) #x
 #define TTBI_VERSION_STRING(x) TTBI_VERSION_STRING_(x)
@@ -74,9 +105,13 @@ TTBI_API const char *ttbi_status_name(ttbi_status status);
 
 typedef struct ttbi_case ttbi_case;
 
+/* The most overrides a case load, a study point or a calibration (with its fitted keys) takes. */
+enum { TTBI_MAX_OVERRIDES = 64 };
+
 /* Load and validate a YAML case file (cases/README.md documents every key).
  *   path         the file; a relative irregularity.file in it is taken from the file's directory
- *   overrides    n_overrides "path.to.key=value" strings (at most 64) applied before validation,
+ *   overrides    n_overrides "path.to.key=value" strings (at most TTBI_MAX_OVERRIDES) applied
+ *                before validation,
  *                sequence items by index ("train.consist.0.count=3"); may be NULL when n is 0;
  *                not kept after the call
  *   out          on success the new case, owned by the caller (ttbi_case_free); NULL on error
@@ -104,7 +139,8 @@ TTBI_API const char *ttbi_case_name(const ttbi_case *c);
 /* ---- size estimate and limits ------------------------------------------------------------- */
 
 /* The size of a case's run estimated from the case alone, before anything is allocated
- * (estimate.c says how).  Counts are doubles so that absurd cases do not overflow. */
+ * (cases/README.md, "Plausibility bounds and size limits", says how).  Counts are doubles so
+ * that absurd cases do not overflow. */
 typedef struct {
     double n_dof_total, n_wheels;
     double nnz_matrix;          /* nonzeros of the effective stiffness pattern */
@@ -191,8 +227,8 @@ TTBI_API ttbi_status ttbi_sim_create(const ttbi_case *c, ttbi_sim **out, ttbi_er
 /* Free a simulation and everything it holds (NULL is harmless). */
 TTBI_API void ttbi_sim_free(ttbi_sim *sim);
 
-/* Progress callback of ttbi_sim_run: fraction of the steps done, in [0, 1], about every 0.1 %;
- * return nonzero to cancel the run. */
+/* Progress callback of ttbi_sim_run: the fraction of the run done, in [0, 1], after every step
+ * (IDA: at every output step); return nonzero to cancel the run. */
 typedef int (*ttbi_progress_fn)(void *user, double fraction);
 
 /* Observer: at every output step, the time t_s (s) and the n_values probe values (in probe order,
@@ -286,7 +322,7 @@ TTBI_API size_t ttbi_sim_reference_count(const ttbi_sim *sim);
 TTBI_API ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i,
                                                ttbi_reference_result *out);
 
-/* ---- envelopes, dynamic amplification and code checks (issue 12) ---------------------------- */
+/* ---- envelopes, dynamic amplification and code checks ---------------------------------------- */
 
 /* After a complete run (ttbi_sim_run, or ttbi_sim_advance up to the end time) the simulation
  * holds the envelopes over the whole deck and train (DIR/envelope.csv, DIR/wheel_envelope.csv),
@@ -365,7 +401,7 @@ TTBI_API const char *ttbi_study_point_label(const ttbi_study *s, size_t point, s
 /* The irregularity seed the point runs with, -1 when its irregularity is not a PSD sample. */
 TTBI_API long ttbi_study_point_seed(const ttbi_study *s, size_t point);
 /* The point's overrides ("key.path=value", owned by the study) into texts[0 .. max); returns
- * their number (at most 64). */
+ * their number (at most TTBI_MAX_OVERRIDES). */
 TTBI_API size_t ttbi_study_point_overrides(const ttbi_study *s, size_t point, const char **texts,
                                            size_t max);
 /* The point's case, to run like any other; free it with ttbi_case_free. */
@@ -397,7 +433,7 @@ TTBI_API ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *fre
 /* ---- calibration ---------------------------------------------------------------------------- */
 
 /*
- * Calibration (issue 12): the values of a few numeric keys of a case that make its runs match a
+ * Calibration: the values of a few numeric keys of a case that make its runs match a
  * measured record (histories with an unknown time origin) or measured peaks, by nonlinear least
  * squares (GSL's trust-region Levenberg–Marquardt, gsl_multifit_nlinear).  Every evaluation is a
  * run of the case in memory with the keys set as overrides; the finite-difference Jacobian's
@@ -470,7 +506,7 @@ typedef struct {
     const char *case_yaml;       /* NULL, or the case's text in memory (case_yaml_len bytes) */
     size_t case_yaml_len;
     const char *const *overrides;  /* n_overrides "key=value" applied to every run (may be NULL) */
-    size_t n_overrides;            /* with the fitted keys, at most 64 in all */
+    size_t n_overrides;            /* with the fitted keys, at most TTBI_MAX_OVERRIDES in all */
     const ttbi_fit_key *keys;      /* 1 .. TTBI_FIT_MAX_KEYS keys */
     size_t n_keys;
     const ttbi_record *record;     /* either a record (columns naming probes of the case) … */
