@@ -86,7 +86,8 @@ typedef enum {
 #undef TTBI_STATUS_ENUMERATOR
 } ttbi_status;
 
-/* Where and why an operation failed.  line and column are 1-based; 0 when not applicable. */
+/* Where and why an operation failed.  line and column are 1-based; 0 when not applicable.
+ * Frozen. */
 typedef struct {
     char message[1024];
     char file[512];
@@ -95,7 +96,8 @@ typedef struct {
 } ttbi_error;
 
 /* "FILE:LINE:COLUMN: message" (or just the message when there is no location), into buf of
- * size bytes (always NUL-terminated when size > 0; truncated if short).  Thread-safe. */
+ * size bytes (always NUL-terminated when size > 0; truncated if short); a NULL err gives "", a
+ * NULL buf or a size of 0 writes nothing.  Thread-safe. */
 TTBI_API void ttbi_error_format(const ttbi_error *err, char *buf, size_t size);
 /* The name of a status ("out of memory"; "unknown status" for a value not in the list), static
  * storage.  Thread-safe. */
@@ -116,8 +118,9 @@ enum { TTBI_MAX_OVERRIDES = 64 };
  *                not kept after the call
  *   out          on success the new case, owned by the caller (ttbi_case_free); NULL on error
  *   err          may be NULL; on error the message and the file, line and column of the fault
- * Errors: TTBI_ERR_INPUT (invalid case or override, NULL path or out), TTBI_ERR_IO (the file
- * cannot be opened), TTBI_ERR_NOMEM.  Thread-safe (no shared state). */
+ * Errors: TTBI_ERR_INPUT (invalid case or override, more than TTBI_MAX_OVERRIDES, NULL path or
+ * out, NULL overrides with n_overrides > 0), TTBI_ERR_IO (the file cannot be opened),
+ * TTBI_ERR_NOMEM.  Thread-safe (no shared state). */
 TTBI_API ttbi_status ttbi_case_load(const char *path, const char *const *overrides,
                                     size_t n_overrides, ttbi_case **out, ttbi_error *err);
 
@@ -140,8 +143,9 @@ TTBI_API const char *ttbi_case_name(const ttbi_case *c);
 
 /* The size of a case's run estimated from the case alone, before anything is allocated
  * (cases/README.md, "Plausibility bounds and size limits", says how).  Counts are doubles so
- * that absurd cases do not overflow. */
+ * that absurd cases do not overflow.  Growable. */
 typedef struct {
+    size_t size;                /* sizeof(ttbi_estimate), set by the caller */
     double n_dof_total, n_wheels;
     double nnz_matrix;          /* nonzeros of the effective stiffness pattern */
     double n_steps, duration_s;
@@ -151,16 +155,22 @@ typedef struct {
     double history_bytes;       /* size of history.csv */
 } ttbi_estimate;
 
-/* A run is refused beyond these. */
+/* A run is refused beyond these.  Growable (a member added later is 0 for its default). */
 typedef struct {
+    size_t size;                /* sizeof(ttbi_limits), set by the caller */
     double max_memory_bytes;    /* default: half of the machine's physical memory */
     double max_dof_steps;       /* default: 1e12 (about a day and a half) */
 } ttbi_limits;
 
-TTBI_API void ttbi_limits_default(ttbi_limits *out);
-TTBI_API void ttbi_case_estimate(const ttbi_case *c, ttbi_estimate *out);
+/* The default limits of this machine into *out.  Errors: TTBI_ERR_INPUT (NULL out, a wrong
+ * out->size).  Thread-safe. */
+TTBI_API ttbi_status ttbi_limits_default(ttbi_limits *out, ttbi_error *err);
+/* The estimate of c's run into *out.  Errors: TTBI_ERR_INPUT (NULL c or out, a wrong out->size).
+ * Thread-safe. */
+TTBI_API ttbi_status ttbi_case_estimate(const ttbi_case *c, ttbi_estimate *out, ttbi_error *err);
 /* The estimate (into out, if not NULL) and TTBI_ERR_INPUT with a message naming it and the limit
- * when it exceeds one.  ttbi_sim_create does not check limits: call this first. */
+ * when it exceeds one (also for NULL c or limits, a wrong size).  ttbi_sim_create does not check
+ * limits: call this first.  Thread-safe. */
 TTBI_API ttbi_status ttbi_case_check_limits(const ttbi_case *c, const ttbi_limits *limits,
                                             ttbi_estimate *out, ttbi_error *err);
 
@@ -168,8 +178,9 @@ TTBI_API ttbi_status ttbi_case_check_limits(const ttbi_case *c, const ttbi_limit
 
 typedef struct ttbi_sim ttbi_sim;
 
-/* Model size and solver counters of a simulation. */
+/* Model size and solver counters of a simulation.  Growable. */
 typedef struct {
+    size_t size;                /* sizeof(ttbi_stats), set by the caller */
     const char *integrator;     /* "newmark" or "ida" */
     long n_dof_bridge, n_dof_rail, n_dof_vehicle, n_dof_total;
     long n_bridge_elements, n_rail_elements, n_vehicles, n_wheels;
@@ -215,8 +226,8 @@ typedef struct {
  * Thread safety: different simulations may be used at the same time from different threads
  * (also when created from one case); one simulation must not be used by two threads at once.
  * The observer and the progress callback run on the calling thread, inside the call.
- * Every call that takes a ttbi_error *err (which may be NULL) also keeps its outcome in the
- * handle: ttbi_sim_last_error.
+ * ttbi_sim_run and ttbi_sim_advance also keep their outcome in the simulation
+ * (ttbi_sim_last_error); the getters, which take a const simulation, leave it as it is.
  */
 
 /* Build the model of a case: mesh, matrices, sparsity pattern, symbolic analysis.  c is copied
@@ -239,7 +250,8 @@ typedef int (*ttbi_observer_fn)(void *user, double t_s, const double *values, si
 
 /* Set (or with fn NULL remove) the observer of sim; it stays until replaced.
  * Errors: TTBI_ERR_INPUT for a NULL sim. */
-TTBI_API ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, void *user);
+TTBI_API ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, void *user,
+                                           ttbi_error *err);
 
 /* The whole run, starting over from the static equilibrium at t = 0 (see above) to the end time.
  *   dir             an existing directory for DIR/history.csv (t_s and one column per probe) and
@@ -267,60 +279,69 @@ TTBI_API ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *co
  * TTBI_ERR_CANCELLED (by the observer; the step before stays, a later call continues). */
 TTBI_API ttbi_status ttbi_sim_advance(ttbi_sim *sim, double t_s, ttbi_error *err);
 
-/* The time of the last step done (s): 0 before the first step; after a complete run the last
- * step's, at the end time or less than one step past it. */
+/* The time of the last step done (s; IDA: of the last output step): 0 before the first step;
+ * after a complete run the last step's, at the end time or less than one step past it; after a
+ * stop, the step the run stopped at.  NAN for a NULL sim. */
 TTBI_API double ttbi_sim_time_s(const ttbi_sim *sim);
-/* The end time of the case's run (s): solver.t_end_s, or the last wheel past the bridge. */
+/* The end time of the case's run (s): solver.t_end_s, or the last wheel past the bridge.  NAN
+ * for a NULL sim. */
 TTBI_API double ttbi_sim_end_time_s(const ttbi_sim *sim);
 
-/* The outcome of the last call on sim that takes a ttbi_error: an empty message after a
- * success.  Owned by sim, valid until its next call; never NULL for a non-NULL sim. */
+/* The outcome of the last ttbi_sim_run or ttbi_sim_advance on sim: an empty message after a
+ * success or before the first.  Owned by sim, valid until its next run or advance; NULL for a
+ * NULL sim. */
 TTBI_API const ttbi_error *ttbi_sim_last_error(const ttbi_sim *sim);
 
-/* The model size and the solver counters so far into *out (the integrator string is static). */
-TTBI_API void ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out);
-/* The time of the last completed step (0 before the first). */
-TTBI_API double ttbi_sim_time_done(const ttbi_sim *sim);
+/* The model size and the solver counters so far into *out (the integrator string is static).
+ * Errors: TTBI_ERR_INPUT (NULL sim or out, a wrong out->size). */
+TTBI_API ttbi_status ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out, ttbi_error *err);
 
 /* Resolution warnings of the case (the step or the rail mesh under-resolve the shortest
- * irregularity wavelength); also printed by the CLI and kept in summary.yaml. */
+ * irregularity wavelength); also printed by the CLI and kept in summary.yaml.  The count is 0
+ * for a NULL sim; a warning (owned by sim) NULL for i >= the count. */
 TTBI_API size_t ttbi_sim_warning_count(const ttbi_sim *sim);
 TTBI_API const char *ttbi_sim_warning(const ttbi_sim *sim, size_t i);
 
-/* The extremes of a probe over the output steps so far. */
+/* The extremes of a probe over the output steps so far.  Growable. */
 typedef struct {
+    size_t size;        /* sizeof(ttbi_probe_result), set by the caller */
     const char *name;   /* column name without unit, e.g. "bridge_midspan_disp" */
     const char *unit;   /* "m", "m/s", "m/s^2", "N" */
     double max, min, abs_max, t_abs_max_s;
 } ttbi_probe_result;
 
-/* The number of probes (outputs.probes of the case), their names (as in the case, without unit)
- * and units ("m", "m/s", "m/s^2", "N", "rad"); NULL for i >= the count.  Strings owned by sim. */
+/* The number of probes (outputs.probes of the case; 0 for a NULL sim), their names (as in the
+ * case, without unit) and units ("m", "m/s", "m/s^2", "N", "rad"); NULL for i >= the count.
+ * Strings owned by sim. */
 TTBI_API size_t ttbi_sim_probe_count(const ttbi_sim *sim);
 TTBI_API const char *ttbi_sim_probe_name(const ttbi_sim *sim, size_t i);
 TTBI_API const char *ttbi_sim_probe_unit(const ttbi_sim *sim, size_t i);
 
 /* The probe values of the last output step (the last ones given to the observer) into values,
- * n of them (n at most ttbi_sim_probe_count).  Errors: TTBI_ERR_INPUT for a NULL argument, n
- * above the count, or no output step yet. */
-TTBI_API ttbi_status ttbi_sim_probe_values(const ttbi_sim *sim, double *values, size_t n);
+ * n of them (n at most ttbi_sim_probe_count; values may be NULL when n is 0).
+ * Errors: TTBI_ERR_INPUT for a NULL sim or values, n above the count, or no output step yet. */
+TTBI_API ttbi_status ttbi_sim_probe_values(const ttbi_sim *sim, double *values, size_t n,
+                                           ttbi_error *err);
 
-/* Extremes of probe i over the output steps so far (the whole run after ttbi_sim_run);
- * TTBI_ERR_INPUT for i >= the count. */
-TTBI_API ttbi_status ttbi_sim_probe_result(const ttbi_sim *sim, size_t i, ttbi_probe_result *out);
+/* Extremes of probe i over the output steps so far (the whole run after ttbi_sim_run).
+ * Errors: TTBI_ERR_INPUT (NULL sim or out, i >= the count, a wrong out->size). */
+TTBI_API ttbi_status ttbi_sim_probe_result(const ttbi_sim *sim, size_t i, ttbi_probe_result *out,
+                                           ttbi_error *err);
 
-/* A reference value of the case (its `reference:` list) beside this run's absolute maximum. */
+/* A reference value of the case (its `reference:` list) beside this run's absolute maximum.
+ * Growable. */
 typedef struct {
+    size_t size;                /* sizeof(ttbi_reference_result), set by the caller */
     const char *probe, *unit, *source;
     double reference, run;      /* the probe's absolute maximum, in unit */
     double difference_pct;      /* 100 (run − reference) / reference */
 } ttbi_reference_result;
 
-/* The number of reference values of the case; reference i (i < the count), strings owned by
- * sim.  TTBI_ERR_INPUT beyond. */
+/* The number of reference values of the case (0 for a NULL sim); reference i (strings owned by
+ * sim).  Errors: TTBI_ERR_INPUT (NULL sim or out, i >= the count, a wrong out->size). */
 TTBI_API size_t ttbi_sim_reference_count(const ttbi_sim *sim);
 TTBI_API ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i,
-                                               ttbi_reference_result *out);
+                                               ttbi_reference_result *out, ttbi_error *err);
 
 /* ---- envelopes, dynamic amplification and code checks ---------------------------------------- */
 
@@ -330,8 +351,10 @@ TTBI_API ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i,
  * counts are 0 before.  Train checks consider wheels and car bodies while they are on the bridge
  * (0 <= x <= girder length). */
 
-/* One check: value against limit, in unit (m/s^2; "" for a ratio or an index; wheel-steps). */
+/* One check: value against limit, in unit (m/s^2; "" for a ratio or an index; wheel-steps).
+ * Growable. */
 typedef struct {
+    size_t size;        /* sizeof(ttbi_check_result), set by the caller */
     const char *name;   /* deck_acceleration, wheel_unloading, contact_loss,
                            car_body_acceleration, sperling */
     const char *unit, *source; /* source: where the limit comes from */
@@ -342,36 +365,46 @@ typedef struct {
     double x_m, t_s;    /* position and time of the value (s, m); NAN where it does not apply */
 } ttbi_check_result;
 
-/* The number of checks; check i (i < the count; strings owned by sim), TTBI_ERR_INPUT beyond. */
+/* The number of checks (0 for a NULL sim); check i (strings owned by sim).
+ * Errors: TTBI_ERR_INPUT (NULL sim or out, i >= the count, a wrong out->size). */
 TTBI_API size_t ttbi_sim_check_count(const ttbi_sim *sim);
-TTBI_API ttbi_status ttbi_sim_check_result(const ttbi_sim *sim, size_t i, ttbi_check_result *out);
+TTBI_API ttbi_status ttbi_sim_check_result(const ttbi_sim *sim, size_t i, ttbi_check_result *out,
+                                           ttbi_error *err);
 
 /* The dynamic amplification of a span [x_begin_m, x_end_m]: the peak dynamic displacement of its
  * girder nodes (m, positive downward) over the peak static one, the train moved quasi-statically
  * (a static solve per position, no irregularity; t_static_s: the time the train stands where the
- * static peak occurs). */
+ * static peak occurs).  Growable. */
 typedef struct {
+    size_t size;        /* sizeof(ttbi_span_result), set by the caller */
     double x_begin_m, x_end_m;
     double dynamic_m, x_dynamic_m, t_dynamic_s;
     double static_m, x_static_m, t_static_s;
     double daf;         /* dynamic_m / static_m */
 } ttbi_span_result;
 
+/* The number of spans (0 for a NULL sim); span i.
+ * Errors: TTBI_ERR_INPUT (NULL sim or out, i >= the count, a wrong out->size). */
 TTBI_API size_t ttbi_sim_span_count(const ttbi_sim *sim);
-TTBI_API ttbi_status ttbi_sim_span_result(const ttbi_sim *sim, size_t i, ttbi_span_result *out);
+TTBI_API ttbi_status ttbi_sim_span_result(const ttbi_sim *sim, size_t i, ttbi_span_result *out,
+                                          ttbi_error *err);
 
 /* The low-pass of the deck acceleration check (EN 1990 A2.4.4.2.1): cutoff_Hz = max(30 Hz,
  * 1.5 f1, f3) of the bridge's first and third vertical modes, or the case's checks.deck_lowpass_Hz
  * (from_case = 1; f1_Hz, f3_Hz NAN), or 30 Hz for a bridge of more than 1500 DOFs, whose dense
  * eigenproblem is not solved for it (modes_skipped = 1; f1_Hz, f3_Hz NAN).  Available from
- * ttbi_sim_create on. */
+ * ttbi_sim_create on.  Growable. */
 typedef struct {
+    size_t size;        /* sizeof(ttbi_deck_filter), set by the caller */
     double f1_Hz, f3_Hz, cutoff_Hz;
     int from_case;
     int modes_skipped;
 } ttbi_deck_filter;
 
-TTBI_API void ttbi_sim_deck_filter(const ttbi_sim *sim, ttbi_deck_filter *out);
+/* The deck filter of sim into *out.  Errors: TTBI_ERR_INPUT (NULL sim or out, a wrong
+ * out->size). */
+TTBI_API ttbi_status ttbi_sim_deck_filter(const ttbi_sim *sim, ttbi_deck_filter *out,
+                                          ttbi_error *err);
 
 /* ---- parametric studies -------------------------------------------------------------------- */
 
@@ -381,10 +414,14 @@ TTBI_API void ttbi_sim_deck_filter(const ttbi_sim *sim, ttbi_deck_filter *out);
  * point of the axes without the seed (point = group * seeds + seed index, seeds >= 1).
  * ttbi_study_load loads and validates every point (the base case with its overrides) and
  * reports a bad value at the line and column of the study file that gave it.  A loaded study is
- * read-only: its functions may be called from several threads at once. */
+ * read-only: its functions may be called from several threads at once.  Strings are owned by
+ * the study; for a NULL study the string getters give NULL and the counts 0. */
 typedef struct ttbi_study ttbi_study;
 
+/* Load a study file into *out (owned by the caller: ttbi_study_free).  Errors: TTBI_ERR_INPUT
+ * (NULL path or out, an invalid study or point), TTBI_ERR_IO, TTBI_ERR_NOMEM. */
 TTBI_API ttbi_status ttbi_study_load(const char *path, ttbi_study **out, ttbi_error *err);
+/* Free a study (NULL is harmless). */
 TTBI_API void ttbi_study_free(ttbi_study *s);
 TTBI_API const char *ttbi_study_name(const ttbi_study *s);
 /* The base case's path as it is opened (relative to the working directory). */
@@ -396,15 +433,21 @@ TTBI_API size_t ttbi_study_seed_count(const ttbi_study *s);
 TTBI_API size_t ttbi_study_axis_count(const ttbi_study *s);
 /* The axis's name (its `name`, else its key); NULL beyond the count. */
 TTBI_API const char *ttbi_study_axis_name(const ttbi_study *s, size_t axis);
-/* The point's value on an axis as written in the file, or its variant's name. */
+/* The point's value on an axis as written in the file, or its variant's name; NULL when point
+ * or axis is beyond its count. */
 TTBI_API const char *ttbi_study_point_label(const ttbi_study *s, size_t point, size_t axis);
-/* The irregularity seed the point runs with, -1 when its irregularity is not a PSD sample. */
+/* The irregularity seed the point runs with; -1 when its irregularity is not a PSD sample, for a
+ * NULL study and for a point beyond the count. */
 TTBI_API long ttbi_study_point_seed(const ttbi_study *s, size_t point);
-/* The point's overrides ("key.path=value", owned by the study) into texts[0 .. max); returns
- * their number (at most TTBI_MAX_OVERRIDES). */
-TTBI_API size_t ttbi_study_point_overrides(const ttbi_study *s, size_t point, const char **texts,
-                                           size_t max);
-/* The point's case, to run like any other; free it with ttbi_case_free. */
+/* The point's overrides ("key.path=value", owned by the study): the first min(max, their
+ * number) into texts (which may be NULL when max is 0) and their number (at most
+ * TTBI_MAX_OVERRIDES) into *n_out.  Errors: TTBI_ERR_INPUT (NULL s or n_out, NULL texts with
+ * max > 0, point >= the count). */
+TTBI_API ttbi_status ttbi_study_point_overrides(const ttbi_study *s, size_t point,
+                                                const char **texts, size_t max, size_t *n_out,
+                                                ttbi_error *err);
+/* The point's case, to run like any other; free it with ttbi_case_free.  Errors: TTBI_ERR_INPUT
+ * (NULL s or out, point >= the count), those of ttbi_case_load. */
 TTBI_API ttbi_status ttbi_study_point_case(const ttbi_study *s, size_t point, ttbi_case **out,
                                            ttbi_error *err);
 
@@ -425,7 +468,8 @@ TTBI_API ttbi_status ttbi_irregularity_write(const ttbi_case *c, const char *dir
  * kinetic energy is mostly vertical) and returns the count in *n_out.  If dir is not NULL, writes
  * dir/mode_shapes.csv: x_m along the girder and the vertical displacement of each mode
  * (mass-normalised, m·kg^-1/2).  freq_Hz has n elements, vertical (if not NULL) n.
- * Errors: TTBI_ERR_INPUT, TTBI_ERR_NOMEM, TTBI_ERR_SOLVER (the eigensolver failed), TTBI_ERR_IO.
+ * Errors: TTBI_ERR_INPUT (NULL c or n_out, NULL freq_Hz with n > 0, a bridge the modes cannot be
+ * computed for), TTBI_ERR_NOMEM, TTBI_ERR_SOLVER (the eigensolver failed), TTBI_ERR_IO.
  * Thread-safe. */
 TTBI_API ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *freq_Hz, int *vertical,
                                        size_t *n_out, const char *dir, ttbi_error *err);
@@ -464,7 +508,7 @@ enum { TTBI_FIT_MAX_KEYS = 8, TTBI_FIT_MAX_COLUMNS = 16 };
 
 /* A measured record: sample times (s, increasing; any origin) and, per sample, one value per
  * column in the unit of the column (history.csv's names: "bridge_midspan_disp_m", …).  A host
- * may fill one itself (arrays it owns) or load one from a CSV file. */
+ * may fill one itself (arrays it owns) or load one from a CSV file.  Frozen. */
 typedef struct {
     const char *name;            /* for messages: the file, or NULL */
     size_t n_columns, n_samples;
@@ -483,14 +527,15 @@ TTBI_API void ttbi_record_free(ttbi_record *r);
 
 /* A key to fit.  lo < hi bound it (the key's unit); both NaN: from half to twice the case's
  * value (which must then be nonzero).  The fit starts from the case's value (the file's, the
- * overrides', or the default), or from the middle of the bounds when that is outside them. */
+ * overrides', or the default), or from the middle of the bounds when that is outside them.
+ * Frozen. */
 typedef struct {
     const char *key;             /* as --set names it: "bridge.stiffness_factor" */
     double lo, hi;
 } ttbi_fit_key;
 
 /* A measured peak: the absolute maximum of a probe (its name, "bridge_midspan_disp", or its
- * history.csv column, "bridge_midspan_disp_m"), in the probe's unit, nonzero. */
+ * history.csv column, "bridge_midspan_disp_m"), in the probe's unit, nonzero.  Frozen. */
 typedef struct {
     const char *probe;
     double value;
@@ -501,7 +546,9 @@ typedef struct {
  * calling thread. */
 typedef int (*ttbi_fit_progress_fn)(void *user, long iteration, long runs, double rms_residual);
 
+/* What to fit and how.  Growable (a member added later is 0 for its default). */
 typedef struct {
+    size_t size;                 /* sizeof(ttbi_calibration_spec), set by the caller */
     const char *case_path;       /* the case file, or (with case_yaml) its name in messages */
     const char *case_yaml;       /* NULL, or the case's text in memory (case_yaml_len bytes) */
     size_t case_yaml_len;
@@ -518,6 +565,7 @@ typedef struct {
     void *user;
 } ttbi_calibration_spec;
 
+/* A fitted key.  Frozen. */
 typedef struct {
     char key[128];
     double lo, hi;               /* the bounds used */
@@ -528,8 +576,9 @@ typedef struct {
 /* The outcome.  The comparison table has n_rows rows of n_columns columns (the record's, or the
  * peaks' probes as history.csv columns): for a record, the record's times and values beside
  * the initial and the fitted model at t + shift; for peaks, the initial run's output times, the
- * peak values (the same on every row) and the initial and fitted model histories. */
+ * peak values (the same on every row) and the initial and fitted model histories.  Growable. */
 typedef struct {
+    size_t size;                 /* sizeof(ttbi_calibration_result), set by the caller */
     size_t n_keys;
     ttbi_fit_value fitted[TTBI_FIT_MAX_KEYS];
     int has_time_shift;          /* 1 for a record */
@@ -546,14 +595,16 @@ typedef struct {
 } ttbi_calibration_result;
 
 /* Fit spec->keys (see above) into *out (to be released with ttbi_calibration_result_free, also
- * after an error).  Errors: TTBI_ERR_INPUT (no or too many keys, a key that is not a number of
+ * after an error; out set up as {.size = sizeof r}).  Errors: TTBI_ERR_INPUT (NULL spec or
+ * out, a wrong size, no or too many keys, a key that is not a number of
  * the case, bounds not lo < hi or not finite, a record column or peak probe that is not a probe
  * of the case, fewer peaks than keys, both or neither of record and peaks, jobs < 1), the
  * errors of ttbi_case_load and of the runs, TTBI_ERR_NOMEM, TTBI_ERR_CANCELLED.  Thread-safe:
  * uses only the spec and its own threads. */
 TTBI_API ttbi_status ttbi_calibrate(const ttbi_calibration_spec *spec,
                                     ttbi_calibration_result *out, ttbi_error *err);
-/* Release the arrays of a result and zero it (a zeroed result is harmless). */
+/* Release the arrays of a result and zero it but its size, so that it can be given to
+ * ttbi_calibrate again (NULL and a zeroed result are harmless). */
 TTBI_API void ttbi_calibration_result_free(ttbi_calibration_result *r);
 
 #ifdef __cplusplus

@@ -110,11 +110,11 @@ static ttbi_status create_and_run(ttbi_error *err, double *fingerprint)
     ttbi_sim *sim = NULL, *other = NULL;
     double sum = 0.0;
     ttbi_status st = ttbi_sim_create(small_case, &sim, err);
-    if (st == TTBI_OK) st = ttbi_sim_set_observer(sim, observe, &sum);
+    if (st == TTBI_OK) st = ttbi_sim_set_observer(sim, observe, &sum, NULL);
     if (st == TTBI_OK) st = ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, err);
     if (st == TTBI_OK) st = ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, err); /* starts over */
     if (st == TTBI_OK) st = ttbi_sim_create(small_case, &other, err);
-    if (st == TTBI_OK) st = ttbi_sim_set_observer(other, observe, &sum);
+    if (st == TTBI_OK) st = ttbi_sim_set_observer(other, observe, &sum, NULL);
     if (st == TTBI_OK) st = ttbi_sim_advance(other, 0.5 * ttbi_sim_end_time_s(other), err);
     *fingerprint = sum;
     ttbi_sim_free(other);

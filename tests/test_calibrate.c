@@ -88,7 +88,7 @@ static void synthetic_record(const char *const *sets, size_t n_sets, const size_
     memcpy(s->probes, probes, n_columns * sizeof *probes);
     assert_int_equal(ttbi_case_load(small_case, sets, n_sets, &c, &err), TTBI_OK);
     assert_int_equal(ttbi_sim_create(c, &sim, &err), TTBI_OK);
-    ttbi_sim_set_observer(sim, keep, s);
+    ttbi_sim_set_observer(sim, keep, s, NULL);
     assert_int_equal(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), TTBI_OK);
     ttbi_sim_free(sim);
     ttbi_case_free(c);
@@ -118,8 +118,8 @@ static void series_free(series *s)
 static ttbi_calibration_spec record_spec(const ttbi_record *r, const ttbi_fit_key *keys,
                                          size_t n_keys)
 {
-    return (ttbi_calibration_spec){.case_path = small_case, .keys = keys, .n_keys = n_keys,
-                                   .record = r, .jobs = 2};
+    return (ttbi_calibration_spec){.size = sizeof(ttbi_calibration_spec), .case_path = small_case,
+                                   .keys = keys, .n_keys = n_keys, .record = r, .jobs = 2};
 }
 
 /* ---- fits ----------------------------------------------------------------------------------- */
@@ -136,7 +136,7 @@ static void test_record_fit_recovers_stiffness_and_shift(void **state)
                      .values = s.values};
     ttbi_fit_key key = {.key = "bridge.stiffness_factor", .lo = NAN, .hi = NAN};
     ttbi_calibration_spec spec = record_spec(&r, &key, 1);
-    ttbi_calibration_result out;
+    ttbi_calibration_result out = {.size = sizeof out};
     ttbi_error err;
     assert_int_equal(ttbi_calibrate(&spec, &out, &err), TTBI_OK);
     print_message("stiffness %.5f ± %.5f (from %.2f in [%.2f, %.2f]), shift %.5f ± %.2g s "
@@ -171,7 +171,7 @@ static void test_two_keys_with_standard_errors(void **state)
     ttbi_fit_key keys[] = {{.key = "bridge.stiffness_factor", .lo = 0.5, .hi = 1.5},
                            {.key = "bridge.damping.ratio", .lo = 0.005, .hi = 0.1}};
     ttbi_calibration_spec spec = record_spec(&r, keys, 2);
-    ttbi_calibration_result out;
+    ttbi_calibration_result out = {.size = sizeof out};
     ttbi_error err;
     assert_int_equal(ttbi_calibrate(&spec, &out, &err), TTBI_OK);
     for (size_t k = 0; k < 2; k++)
@@ -198,10 +198,11 @@ static void test_peak_fit_matches_static_deflection(void **state)
     const double P_N = 56407.5, L_m = 25.0, EI_N_m2 = 2.87e9 * 2.9, factor = 0.85;
     ttbi_fit_peak peak = {.probe = "midspan_m", .value = P_N * pow(L_m, 3) / (48 * EI_N_m2 * factor)};
     ttbi_fit_key key = {.key = "bridge.stiffness_factor", .lo = 0.5, .hi = 2.0};
-    ttbi_calibration_spec spec = {.case_path = "slow-beam", .case_yaml = beam_yaml,
+    ttbi_calibration_spec spec = {.size = sizeof spec, .case_path = "slow-beam",
+                                  .case_yaml = beam_yaml,
                                   .case_yaml_len = strlen(beam_yaml), .keys = &key, .n_keys = 1,
                                   .peaks = &peak, .n_peaks = 1, .jobs = 1};
-    ttbi_calibration_result out;
+    ttbi_calibration_result out = {.size = sizeof out};
     ttbi_error err;
     assert_int_equal(ttbi_calibrate(&spec, &out, &err), TTBI_OK);
     print_message("peak %.6g m: stiffness %.6f, %ld runs, %ld iterations\n", peak.value,
@@ -219,7 +220,7 @@ static void test_peak_fit_matches_static_deflection(void **state)
 
 static void expect_input_error(const ttbi_calibration_spec *spec, const char *part)
 {
-    ttbi_calibration_result out;
+    ttbi_calibration_result out = {.size = sizeof out};
     ttbi_error err;
     assert_int_equal(ttbi_calibrate(spec, &out, &err), TTBI_ERR_INPUT);
     if (strstr(err.message, part) == NULL) fail_msg("message '%s' lacks '%s'", err.message, part);

@@ -228,8 +228,8 @@ static void test_checks_block_of_a_case(void **state)
     assert_close(c->checks.wheel_unloading, 0.65, 0, 0);
     ttbi_sim *sim;
     assert_int_equal(ttbi_sim_create(c, &sim, &err), TTBI_OK);
-    ttbi_deck_filter f;
-    ttbi_sim_deck_filter(sim, &f);
+    ttbi_deck_filter f = {.size = sizeof f};
+    ttbi_sim_deck_filter(sim, &f, NULL);
     assert_true(f.from_case);
     assert_close(f.cutoff_Hz, 20.0, 0, 0);
     ttbi_sim_free(sim);
@@ -245,7 +245,7 @@ static void test_checks_block_of_a_case(void **state)
     const char *fine[] = {"bridge.element_length_m=0.04"};
     assert_int_equal(ttbi_case_load_buffer(base, strlen(base), "beam", fine, 1, &c, &err), TTBI_OK);
     assert_int_equal(ttbi_sim_create(c, &sim, &err), TTBI_OK);
-    ttbi_sim_deck_filter(sim, &f);
+    ttbi_sim_deck_filter(sim, &f, NULL);
     assert_true(f.modes_skipped && !f.from_case);
     assert_close(f.cutoff_Hz, 30.0, 0, 0);
     assert_true(isnan(f.f1_Hz) && isnan(f.f3_Hz));

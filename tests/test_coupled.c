@@ -83,8 +83,8 @@ static void test_loss_of_contact(void **state)
             } else assert_true(ws->penetration_m > 0.0);
         }
     }
-    ttbi_stats st;
-    ttbi_sim_stats(sim, &st);
+    ttbi_stats st = {.size = sizeof st};
+    ttbi_sim_stats(sim, &st, NULL);
     print_message("wheel-steps out of contact %ld, contact re-solves %ld in %ld steps\n", zero_force,
                   st.n_contact_resolves, st.n_steps_resolved);
     assert_true(zero_force > 0);
@@ -149,8 +149,8 @@ static void test_run_counts_analyses(void **state)
     ttbi_error err;
     assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
     assert_int_equal(ttbi_sim_run(sim, dir, NULL, 0, NULL, NULL, &err), TTBI_OK);
-    ttbi_stats st;
-    ttbi_sim_stats(sim, &st);
+    ttbi_stats st = {.size = sizeof st};
+    ttbi_sim_stats(sim, &st, NULL);
     print_message("steps %ld, analyses %ld, factorisations %ld, refactorisations %ld\n",
                   st.n_steps_done, st.n_analyses, st.n_factorisations, st.n_refactorisations);
     assert_int_equal(st.n_steps_done, st.n_steps_planned);

@@ -77,7 +77,7 @@ static ttbi_sim *create(const ttbi_case *c, series *s)
     ttbi_sim *sim;
     ttbi_error err;
     check(ttbi_sim_create(c, &sim, &err), &err);
-    assert_int_equal(ttbi_sim_set_observer(sim, observe, s), TTBI_OK);
+    assert_int_equal(ttbi_sim_set_observer(sim, observe, s, NULL), TTBI_OK);
     return sim;
 }
 
@@ -163,7 +163,7 @@ static void test_case_from_memory_reports_its_name_and_line(void **state)
     st = ttbi_case_load_buffer(text, strlen(text), NULL, NULL, 0, &c, &err);
     assert_string_equal(err.file, "<buffer>");
     assert_int_equal(ttbi_case_load_buffer(NULL, 0, NULL, NULL, 0, &c, &err), TTBI_ERR_INPUT);
-    assert_non_null(strstr(err.message, "must not be NULL"));
+    assert_string_equal(err.message, "ttbi_case_load_buffer: yaml is NULL");
 }
 
 /* The observer receives exactly the rows of history.csv (printed as the file prints them). */
@@ -199,9 +199,9 @@ static void test_observer_sees_the_history_rows(void **state)
     assert_int_equal((size_t)(p - text), size);
     assert_memory_equal(text, file, size);
     double last[64];
-    assert_int_equal(ttbi_sim_probe_values(sim, last, n_probes), TTBI_OK);
+    assert_int_equal(ttbi_sim_probe_values(sim, last, n_probes, NULL), TTBI_OK);
     assert_memory_equal(last, s.values + (s.n_rows - 1) * n_probes, n_probes * sizeof *last);
-    assert_int_equal(ttbi_sim_probe_values(sim, last, n_probes + 1), TTBI_ERR_INPUT);
+    assert_int_equal(ttbi_sim_probe_values(sim, last, n_probes + 1, NULL), TTBI_ERR_INPUT);
     assert_null(ttbi_sim_probe_name(sim, n_probes));
     assert_null(ttbi_sim_probe_unit(sim, n_probes));
     free(text);
@@ -214,16 +214,16 @@ static void test_observer_sees_the_history_rows(void **state)
 
 static void assert_results_equal(const ttbi_sim *a, const ttbi_sim *b)
 {
-    ttbi_stats sa, sb;
-    ttbi_sim_stats(a, &sa);
-    ttbi_sim_stats(b, &sb);
+    ttbi_stats sa = {.size = sizeof sa}, sb = {.size = sizeof sb};
+    ttbi_sim_stats(a, &sa, NULL);
+    ttbi_sim_stats(b, &sb, NULL);
     assert_int_equal(sa.n_steps_done, sb.n_steps_done);
     assert_int_equal(sa.n_analyses, sb.n_analyses);
     assert_int_equal(sa.n_contact_losses, sb.n_contact_losses);
     for (size_t i = 0; i < ttbi_sim_probe_count(a); i++) {
-        ttbi_probe_result ra, rb;
-        assert_int_equal(ttbi_sim_probe_result(a, i, &ra), TTBI_OK);
-        assert_int_equal(ttbi_sim_probe_result(b, i, &rb), TTBI_OK);
+        ttbi_probe_result ra = {.size = sizeof ra}, rb = {.size = sizeof rb};
+        assert_int_equal(ttbi_sim_probe_result(a, i, &ra, NULL), TTBI_OK);
+        assert_int_equal(ttbi_sim_probe_result(b, i, &rb, NULL), TTBI_OK);
         assert_memory_equal(&ra.max, &rb.max, 4 * sizeof(double));
     }
 }
@@ -304,8 +304,8 @@ static void test_cancel_from_the_observer(void **state)
     ttbi_error err;
     assert_int_equal(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), TTBI_ERR_CANCELLED);
     assert_int_equal(s.n_rows, 40);
-    ttbi_stats st;
-    ttbi_sim_stats(sim, &st);
+    ttbi_stats st = {.size = sizeof st};
+    ttbi_sim_stats(sim, &st, NULL);
     assert_int_equal(st.n_steps_done, 39 * 5); /* rows at steps 0, 5, …, 195 */
     assert_close(ttbi_sim_time_s(sim), 0.195, 0, 1e-12);
     assert_non_null(strstr(err.message, "cancelled by the observer at t = 0.195"));
@@ -318,7 +318,7 @@ static void test_cancel_from_the_observer(void **state)
     series first = {.stop_at_row = 1};
     ttbi_sim *early = create(c, &first);
     assert_int_equal(ttbi_sim_advance(early, 1.0, &err), TTBI_ERR_CANCELLED);
-    ttbi_sim_stats(early, &st);
+    ttbi_sim_stats(early, &st, NULL);
     assert_int_equal(st.n_steps_done, 0);
     ttbi_sim_free(early);
     series_free(&first);
@@ -342,7 +342,7 @@ static void test_errors_are_kept_in_the_handle(void **state)
     assert_string_equal(ttbi_sim_last_error(sim)->message, "");
     assert_int_equal(ttbi_sim_advance(NULL, 0.01, &err), TTBI_ERR_INPUT);
     assert_int_equal(ttbi_sim_run(NULL, NULL, NULL, 0, NULL, NULL, &err), TTBI_ERR_INPUT);
-    assert_int_equal(ttbi_sim_set_observer(NULL, observe, &s), TTBI_ERR_INPUT);
+    assert_int_equal(ttbi_sim_set_observer(NULL, observe, &s, NULL), TTBI_ERR_INPUT);
     assert_null(ttbi_sim_last_error(NULL));
     assert_int_equal(ttbi_sim_create(NULL, &sim, &err), TTBI_ERR_INPUT);
     ttbi_sim_free(sim);
@@ -390,7 +390,7 @@ static void *run_job(void *arg)
     job *j = arg;
     ttbi_sim *sim;
     if (ttbi_sim_create(j->c, &sim, NULL) != TTBI_OK) return NULL;
-    ttbi_sim_set_observer(sim, observe, &j->s);
+    ttbi_sim_set_observer(sim, observe, &j->s, NULL);
     if (ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, NULL) != TTBI_OK) j->s.n_rows = 0;
     ttbi_sim_free(sim);
     return NULL;

@@ -55,10 +55,10 @@ static void test_envelope_equals_probe(void **state)
     assert_int_equal(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), TTBI_OK);
     const run_envelope *e = &sim_checks_of(sim)->envelope;
     long i = node_at(e, 10.0);
-    ttbi_probe_result disp, acc, acc_lp;
-    ttbi_sim_probe_result(sim, 0, &disp);
-    ttbi_sim_probe_result(sim, 1, &acc);
-    ttbi_sim_probe_result(sim, 2, &acc_lp);
+    ttbi_probe_result disp = {.size = sizeof disp}, acc = {.size = sizeof acc}, acc_lp = {.size = sizeof acc_lp};
+    ttbi_sim_probe_result(sim, 0, &disp, NULL);
+    ttbi_sim_probe_result(sim, 1, &acc, NULL);
+    ttbi_sim_probe_result(sim, 2, &acc_lp, NULL);
     print_message("node x = 10 m: max v %.6e (probe %.6e), peak |a| %.6e (%.6e), low-passed %.6e "
                   "(%.6e) m/s^2\n", e->disp_max_m[i], disp.max, e->acc_peak_m_s2[i], acc.abs_max,
                   e->acc_lp_peak_m_s2[i], acc_lp.abs_max);
@@ -69,8 +69,8 @@ static void test_envelope_equals_probe(void **state)
     assert_close(e->acc_lp_peak_m_s2[i], acc_lp.abs_max, 1e-12, 0);
     assert_close(e->t_acc_lp_peak_s[i], acc_lp.t_abs_max_s, 0, 1e-12);
     /* the deck check's value is the largest low-passed peak of all nodes */
-    ttbi_check_result deck;
-    assert_int_equal(ttbi_sim_check_result(sim, 0, &deck), TTBI_OK);
+    ttbi_check_result deck = {.size = sizeof deck};
+    assert_int_equal(ttbi_sim_check_result(sim, 0, &deck, NULL), TTBI_OK);
     assert_string_equal(deck.name, "deck_acceleration");
     for (long k = 0; k < e->n_nodes; k++) assert_true(e->acc_lp_peak_m_s2[k] <= deck.value);
     assert_true(deck.value >= acc_lp.abs_max);
@@ -89,8 +89,8 @@ static void test_static_daf_of_slow_force(void **state)
     assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
     assert_int_equal(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), TTBI_OK);
     assert_int_equal(ttbi_sim_span_count(sim), 1);
-    ttbi_span_result r;
-    assert_int_equal(ttbi_sim_span_result(sim, 0, &r), TTBI_OK);
+    ttbi_span_result r = {.size = sizeof r};
+    assert_int_equal(ttbi_sim_span_result(sim, 0, &r, NULL), TTBI_OK);
     const double closed_form_m = P_N * L_m * L_m * L_m / (48.0 * E_Pa * I_m4);
     print_message("static peak %.9e m at x = %.3f m (PL^3/48EI = %.9e), dynamic %.9e, DAF %.5f\n",
                   r.static_m, r.x_static_m, closed_form_m, r.dynamic_m, r.daf);
@@ -114,8 +114,8 @@ static void test_daf_of_fast_force(void **state)
     ttbi_error err;
     assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
     assert_int_equal(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), TTBI_OK);
-    ttbi_span_result r;
-    assert_int_equal(ttbi_sim_span_result(sim, 0, &r), TTBI_OK);
+    ttbi_span_result r = {.size = sizeof r};
+    assert_int_equal(ttbi_sim_span_result(sim, 0, &r, NULL), TTBI_OK);
     const run_envelope *e = &sim_checks_of(sim)->envelope;
     double mid_m = e->disp_max_m[node_at(e, 12.5)];
     const double closed_form_m = P_N * L_m * L_m * L_m / (48.0 * E_Pa * I_m4);
@@ -137,8 +137,8 @@ static void test_en1990_filter_of_beam(void **state)
     ttbi_sim *sim;
     ttbi_error err;
     assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
-    ttbi_deck_filter f;
-    ttbi_sim_deck_filter(sim, &f);
+    ttbi_deck_filter f = {.size = sizeof f};
+    ttbi_sim_deck_filter(sim, &f, NULL);
     const double f1 = M_PI / (2.0 * L_m * L_m) * sqrt(E_Pa * I_m4 / m_kg_m);
     print_message("f1 %.5f Hz (closed form %.5f), f3 %.5f Hz (%.5f), cut-off %.4f Hz\n", f.f1_Hz,
                   f1, f.f3_Hz, 9.0 * f1, f.cutoff_Hz);

@@ -44,8 +44,8 @@ static void test_memory_estimate_covers_the_peak(void **state)
 #endif
     const char *sets[] = {"solver.t_end_s=0.3"};
     ttbi_case *c = load("cases/yellow-river.yaml", sets, 1);
-    ttbi_estimate e;
-    ttbi_case_estimate(c, &e);
+    ttbi_estimate e = {.size = sizeof e};
+    ttbi_case_estimate(c, &e, NULL);
     double before = peak_rss_bytes();
     ttbi_sim *sim;
     ttbi_error err;
@@ -66,13 +66,13 @@ static void test_estimate_bounds_the_built_model(void **state)
     (void)state;
     for (size_t i = 0; i < sizeof shipped / sizeof *shipped; i++) {
         ttbi_case *c = load(shipped[i], NULL, 0);
-        ttbi_estimate e;
-        ttbi_case_estimate(c, &e);
+        ttbi_estimate e = {.size = sizeof e};
+        ttbi_case_estimate(c, &e, NULL);
         ttbi_sim *sim;
         ttbi_error err;
         assert_int_equal(ttbi_sim_create(c, &sim, &err), TTBI_OK);
-        ttbi_stats s;
-        ttbi_sim_stats(sim, &s);
+        ttbi_stats s = {.size = sizeof s};
+        ttbi_sim_stats(sim, &s, NULL);
         printf("%s: DOFs %.0f est. / %ld built, nonzeros %.0f / %ld, steps %.0f / %ld\n", shipped[i],
                e.n_dof_total, s.n_dof_total, e.nnz_matrix, s.nnz_matrix, e.n_steps,
                s.n_steps_planned);
@@ -92,10 +92,10 @@ static void test_limits_refuse_above_and_name_the_limit(void **state)
 {
     (void)state;
     ttbi_case *c = load("cases/small-system.yaml", NULL, 0);
-    ttbi_limits lim;
-    ttbi_estimate e;
+    ttbi_limits lim = {.size = sizeof lim};
+    ttbi_estimate e = {.size = sizeof e};
     ttbi_error err;
-    ttbi_limits_default(&lim);
+    ttbi_limits_default(&lim, NULL);
     assert_true(lim.max_memory_bytes > 1e8);
     assert_close(lim.max_dof_steps, 1e12, 0, 0);
     assert_int_equal(ttbi_case_check_limits(c, &lim, &e, &err), TTBI_OK);
@@ -103,7 +103,7 @@ static void test_limits_refuse_above_and_name_the_limit(void **state)
     assert_int_equal(ttbi_case_check_limits(c, &lim, NULL, &err), TTBI_ERR_INPUT);
     assert_non_null(strstr(err.message, "(--max-memory)"));
     assert_string_equal(err.file, "cases/small-system.yaml");
-    ttbi_limits_default(&lim);
+    ttbi_limits_default(&lim, NULL);
     lim.max_dof_steps = 0.99 * e.dof_steps;
     assert_int_equal(ttbi_case_check_limits(c, &lim, NULL, &err), TTBI_ERR_INPUT);
     assert_non_null(strstr(err.message, "(--max-dof-steps)"));

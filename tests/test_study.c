@@ -88,7 +88,8 @@ static void test_product_order_and_overrides(void **state)
     assert_string_equal(ttbi_study_point_label(s, 3, 1), "heavy");
     assert_string_equal(ttbi_study_point_label(s, 17, 0), "0.8");
     const char *o[64];
-    size_t n = ttbi_study_point_overrides(s, 11, o, 64);
+    size_t n = 0;
+    assert_int_equal(ttbi_study_point_overrides(s, 11, o, 64, &n, NULL), TTBI_OK);
     assert_int_equal(n, 5);
     assert_string_equal(o[0], "solver.t_end_s=0.5");
     assert_string_equal(o[1], "bridge.stiffness_factor=0.9");

@@ -34,8 +34,8 @@ static void run(const char *const *sets, size_t n_sets, double *disp, double *ac
     st = ttbi_sim_run(sim, dir, sets, n_sets, NULL, NULL, &err);
     if (st != TTBI_OK) fail_msg("%s", err.message);
     for (size_t i = 0; i < ttbi_sim_probe_count(sim); i++) {
-        ttbi_probe_result r;
-        assert_int_equal(ttbi_sim_probe_result(sim, i, &r), TTBI_OK);
+        ttbi_probe_result r = {.size = sizeof r};
+        assert_int_equal(ttbi_sim_probe_result(sim, i, &r, NULL), TTBI_OK);
         if (!strcmp(r.name, "bridge_midspan_disp")) *disp = r.abs_max;
         if (!strcmp(r.name, "bridge_midspan_acc")) *acc = r.abs_max;
     }

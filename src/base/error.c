@@ -37,7 +37,7 @@ ttbi_status error_nomem(ttbi_error *err, const char *what)
 
 void ttbi_error_format(const ttbi_error *err, char *buf, size_t size)
 {
-    if (size == 0) return;
+    if (buf == NULL || size == 0) return;
     if (err == NULL) {
         buf[0] = '\0';
         return;

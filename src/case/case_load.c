@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "case/case.h"
+#include "base/api_struct.h"
 #include "base/error.h"
 #include "case/case_schema.h"
 #include "case/yaml_tree.h"
@@ -1046,15 +1047,14 @@ static ttbi_status load(loader *ld, const char *const *overrides, size_t n_overr
 
 /* The arguments a caller controls beyond the case: non-NULL pointers, limits.  source is the
  * path or the text (ttbi_case_load_buffer), what names it for the message ("f: path"). */
-static ttbi_status check_arguments(const char *what, const char *source, const char *name,
+static ttbi_status check_arguments(const char *function, const char *source_name,
+                                   const char *source, const char *name,
                                    const char *const *overrides, size_t n_overrides,
                                    ttbi_case **out, ttbi_error *err)
 {
-    if (source == NULL || out == NULL || (overrides == NULL && n_overrides > 0)) {
-        error_set(err, NULL, 0, 0, "%s, out (and overrides when n_overrides > 0) must not be NULL",
-                  what);
-        return TTBI_ERR_INPUT;
-    }
+    TRY(api_require(out, function, "out", err));
+    TRY(api_require(source, function, source_name, err));
+    if (n_overrides > 0) TRY(api_require(overrides, function, "overrides", err));
     if (n_overrides > CASE_MAX_OVERRIDES) {
         error_set(err, YAML_OVERRIDE_ORIGIN, 0, 0, "%zu overrides exceed the limit of %d",
                   n_overrides, CASE_MAX_OVERRIDES);
@@ -1148,7 +1148,7 @@ ttbi_status ttbi_case_load(const char *path, const char *const *overrides, size_
 {
     error_clear(err);
     if (out != NULL) *out = NULL;
-    TRY(check_arguments("ttbi_case_load: path", path, path != NULL ? path : "", overrides,
+    TRY(check_arguments("ttbi_case_load", "path", path, path != NULL ? path : "", overrides,
                         n_overrides, out, err));
     loader ld = {.file = path, .err = err};
     return load_new_case(&ld, overrides, n_overrides, out);
@@ -1161,7 +1161,7 @@ ttbi_status ttbi_case_load_buffer(const char *yaml, size_t len, const char *name
     error_clear(err);
     if (out != NULL) *out = NULL;
     const char *name = name_for_errors != NULL ? name_for_errors : "<buffer>";
-    TRY(check_arguments("ttbi_case_load_buffer: yaml", yaml, name, overrides, n_overrides, out,
+    TRY(check_arguments("ttbi_case_load_buffer", "yaml", yaml, name, overrides, n_overrides, out,
                         err));
     loader ld = {.file = name, .text = yaml, .text_length = len, .err = err};
     return load_new_case(&ld, overrides, n_overrides, out);

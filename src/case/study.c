@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "case/case.h"
+#include "base/api_struct.h"
 #include "base/error.h"
 #include "case/yaml_tree.h"
 
@@ -426,7 +427,9 @@ ttbi_status ttbi_study_point_case(const ttbi_study *s, size_t point, ttbi_case *
                                   ttbi_error *err)
 {
     error_clear(err);
+    TRY(api_require(out, "ttbi_study_point_case", "out", err));
     *out = NULL;
+    TRY(api_require(s, "ttbi_study_point_case", "s", err));
     if (point >= s->n_points) {
         error_set(err, s->path, 0, 0, "point %zu is beyond the study's %zu points", point,
                   s->n_points);
@@ -445,7 +448,7 @@ ttbi_status ttbi_study_point_case(const ttbi_study *s, size_t point, ttbi_case *
     ttbi_status status = ttbi_case_load(s->base, texts, n, out, &e);
     if (status == TTBI_OK) return TTBI_OK;
     if (status != TTBI_ERR_INPUT) {
-        *err = e;
+        if (err != NULL) *err = e;
         return status;
     }
     return point_error(s, point, o, n, &e, err);
@@ -480,11 +483,9 @@ static ttbi_status load_study(ttbi_study *s, ttbi_error *err)
 ttbi_status ttbi_study_load(const char *path, ttbi_study **out, ttbi_error *err)
 {
     error_clear(err);
-    if (out != NULL) *out = NULL;
-    if (path == NULL || out == NULL) {
-        error_set(err, NULL, 0, 0, "ttbi_study_load: path and out must not be NULL");
-        return TTBI_ERR_INPUT;
-    }
+    TRY(api_require(out, "ttbi_study_load", "out", err));
+    *out = NULL;
+    TRY(api_require(path, "ttbi_study_load", "path", err));
     if (strlen(path) >= CASE_PATH_MAX) {
         error_set(err, NULL, 0, 0, "the study path is longer than %d characters", CASE_PATH_MAX - 1);
         return TTBI_ERR_INPUT;
@@ -513,56 +514,66 @@ void ttbi_study_free(ttbi_study *s)
 
 const char *ttbi_study_name(const ttbi_study *s)
 {
-    return s->name;
+    return s != NULL ? s->name : NULL;
 }
 
 const char *ttbi_study_base(const ttbi_study *s)
 {
-    return s->base;
+    return s != NULL ? s->base : NULL;
 }
 
 size_t ttbi_study_point_count(const ttbi_study *s)
 {
-    return s->n_points;
+    return s != NULL ? s->n_points : 0;
 }
 
 size_t ttbi_study_group_count(const ttbi_study *s)
 {
-    return s->n_groups;
+    return s != NULL ? s->n_groups : 0;
 }
 
 size_t ttbi_study_seed_count(const ttbi_study *s)
 {
-    return s->has_seeds ? s->n_seeds : 0;
+    return s != NULL && s->has_seeds ? s->n_seeds : 0;
 }
 
 size_t ttbi_study_axis_count(const ttbi_study *s)
 {
-    return (size_t)s->n_axes;
+    return s != NULL ? (size_t)s->n_axes : 0;
 }
 
 const char *ttbi_study_axis_name(const ttbi_study *s, size_t axis)
 {
-    return axis < (size_t)s->n_axes ? s->axes[axis].name : NULL;
+    return axis < ttbi_study_axis_count(s) ? s->axes[axis].name : NULL;
 }
 
 const char *ttbi_study_point_label(const ttbi_study *s, size_t point, size_t axis)
 {
-    if (point >= s->n_points || axis >= (size_t)s->n_axes) return NULL;
+    if (point >= ttbi_study_point_count(s) || axis >= ttbi_study_axis_count(s)) return NULL;
     return level_of(s, point, (int)axis)->label;
 }
 
 long ttbi_study_point_seed(const ttbi_study *s, size_t point)
 {
-    return point < s->n_points ? s->seed_of_point[point] : -1;
+    return point < ttbi_study_point_count(s) ? s->seed_of_point[point] : -1;
 }
 
-size_t ttbi_study_point_overrides(const ttbi_study *s, size_t point, const char **texts,
-                                  size_t max)
+ttbi_status ttbi_study_point_overrides(const ttbi_study *s, size_t point, const char **texts,
+                                       size_t max, size_t *n_out, ttbi_error *err)
 {
-    if (point >= s->n_points) return 0;
+    error_clear(err);
+    TRY(api_require(n_out, "ttbi_study_point_overrides", "n_out", err));
+    *n_out = 0;
+    TRY(api_require(s, "ttbi_study_point_overrides", "s", err));
+    if (max > 0) TRY(api_require(texts, "ttbi_study_point_overrides", "texts", err));
+    if (point >= s->n_points) {
+        error_set(err, NULL, 0, 0, "ttbi_study_point_overrides: point is %zu; the study has %zu "
+                  "points", point, s->n_points);
+        return TTBI_ERR_INPUT;
+    }
     const study_override *o[CASE_MAX_OVERRIDES];
     size_t n = point_overrides(s, point, o, CASE_MAX_OVERRIDES);
     for (size_t i = 0; i < n && i < max && i < CASE_MAX_OVERRIDES; i++) texts[i] = o[i]->text;
-    return n;
+    *n_out = n;
+    return TTBI_OK;
 }

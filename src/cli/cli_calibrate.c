@@ -335,16 +335,16 @@ static int fit_and_write(const calibrate_args *a, const ttbi_record *record)
 {
     int tty = isatty(STDERR_FILENO);
     ttbi_calibration_spec spec = {
-        .case_path = a->case_path, .overrides = a->sets, .n_overrides = a->n_sets,
+        .size = sizeof spec, .case_path = a->case_path, .overrides = a->sets, .n_overrides = a->n_sets,
         .keys = a->keys, .n_keys = a->n_keys, .record = record, .peaks = a->peaks,
         .n_peaks = a->n_peaks, .jobs = (int)a->jobs, .max_iterations = (int)a->max_iterations,
         .progress = progress, .user = &tty};
-    ttbi_calibration_result r = {0};
+    ttbi_calibration_result r = {.size = sizeof r};
     ttbi_error err;
     ttbi_case *c = NULL;
-    ttbi_limits limits;
-    ttbi_limits_default(&limits);
-    ttbi_status st = ttbi_case_load(a->case_path, a->sets, a->n_sets, &c, &err);
+    ttbi_limits limits = {.size = sizeof limits};
+    ttbi_status st = ttbi_limits_default(&limits, &err);
+    if (st == TTBI_OK) st = ttbi_case_load(a->case_path, a->sets, a->n_sets, &c, &err);
     if (st == TTBI_OK) st = ttbi_case_check_limits(c, &limits, NULL, &err);
     if (st == TTBI_OK) st = ttbi_calibrate(&spec, &r, &err);
     if (tty) fprintf(stderr, "\n");

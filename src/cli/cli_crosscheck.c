@@ -151,13 +151,14 @@ static int run_one(const char *case_path, const char *const *sets, size_t n_sets
     fprintf(stderr, "%s:\n", integrator);
     if ((status = ttbi_sim_create(c, &sim, &err)) == TTBI_OK) {
         history_columns(sim, h);
-        ttbi_sim_set_observer(sim, collect_row, h);
-        status = ttbi_sim_run(sim, dir, all, n, cli_progress_update, &prog, &err);
+        status = ttbi_sim_set_observer(sim, collect_row, h, &err);
+        if (status == TTBI_OK)
+            status = ttbi_sim_run(sim, dir, all, n, cli_progress_update, &prog, &err);
     }
     cli_progress_finish(&prog);
     if (h->out_of_memory) fprintf(stderr, "ttbi: out of memory for the %s history\n", integrator);
     else if (status != TTBI_OK) cli_print_error(&err);
-    else ttbi_sim_stats(sim, stats);
+    else status = ttbi_sim_stats(sim, stats, &err);
     ttbi_sim_free(sim);
     ttbi_case_free(c);
     if (h->out_of_memory) return EXIT_RUN_FAILED;
@@ -218,7 +219,7 @@ int cli_crosscheck(const char *case_path, const char *const *sets, size_t n_sets
         return EXIT_RUN_FAILED;
     }
     cli_signals_install();
-    ttbi_stats s_newmark, s_ida;
+    ttbi_stats s_newmark = {.size = sizeof s_newmark}, s_ida = {.size = sizeof s_ida};
     history a = {0}, b = {0};
     int code = run_one(case_path, sets, n_sets, "newmark", dir_newmark, &s_newmark, &a);
     if (code == EXIT_OK) code = run_one(case_path, sets, n_sets, "ida", dir_ida, &s_ida, &b);

@@ -93,8 +93,8 @@ static void report_references(const ttbi_sim *sim);
 
 void cli_report_run(const ttbi_sim *sim)
 {
-    ttbi_stats st;
-    ttbi_sim_stats(sim, &st);
+    ttbi_stats st = {.size = sizeof st};
+    if (ttbi_sim_stats(sim, &st, NULL) != TTBI_OK) return;
     cli_report_model(&st);
     report_solver(&st);
     size_t n = ttbi_sim_probe_count(sim);
@@ -113,8 +113,8 @@ static void report_references(const ttbi_sim *sim)
     printf("  %-24s %-6s %12s %12s %9s  %s\n", "probe", "unit", "this run", "reference", "diff %",
            "source");
     for (size_t i = 0; i < n; i++) {
-        ttbi_reference_result r;
-        if (ttbi_sim_reference_result(sim, i, &r) != TTBI_OK) continue;
+        ttbi_reference_result r = {.size = sizeof r};
+        if (ttbi_sim_reference_result(sim, i, &r, NULL) != TTBI_OK) continue;
         printf("  %-24s %-6s %12.5g %12.5g %+9.2f  %s\n", r.probe, r.unit, r.run, r.reference,
                r.difference_pct, r.source);
     }
@@ -125,8 +125,8 @@ static void report_probes(const ttbi_sim *sim, size_t n)
     printf("probes (displacements from the unloaded structure)\n");
     printf("  %-28s %-6s %14s %14s %14s %10s\n", "name", "unit", "max", "min", "abs max", "at t (s)");
     for (size_t i = 0; i < n; i++) {
-        ttbi_probe_result r;
-        if (ttbi_sim_probe_result(sim, i, &r) != TTBI_OK) continue;
+        ttbi_probe_result r = {.size = sizeof r};
+        if (ttbi_sim_probe_result(sim, i, &r, NULL) != TTBI_OK) continue;
         printf("  %-28s %-6s %14.6e %14.6e %14.6e %10.4f\n", r.name, r.unit, r.max, r.min,
                r.abs_max, r.t_abs_max_s);
     }

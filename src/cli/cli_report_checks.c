@@ -1,5 +1,5 @@
 /*
- * cli_report_checks.c — the part of the run report for issue 12: the EN 1990 A2.4.4.2.1 filter
+ * cli_report_checks.c — the part of the run report on the code checks: the EN 1990 A2.4.4.2.1 filter
  * frequency of the deck acceleration, the dynamic amplification of each span and the code
  * checks, each with its limit, margin, where and when, and the limit's source.
  */
@@ -10,8 +10,8 @@
 
 static void report_filter(const ttbi_sim *sim)
 {
-    ttbi_deck_filter f;
-    ttbi_sim_deck_filter(sim, &f);
+    ttbi_deck_filter f = {.size = sizeof f};
+    if (ttbi_sim_deck_filter(sim, &f, NULL) != TTBI_OK) return;
     if (f.from_case)
         printf("deck filter     %.4g Hz (checks.deck_lowpass_Hz of the case)\n", f.cutoff_Hz);
     else if (f.modes_skipped)
@@ -32,8 +32,8 @@ static void report_spans(const ttbi_sim *sim)
     printf("  %-4s %-19s %12s %9s %12s %9s %8s\n", "span", "x (m)", "dynamic (m)", "at x (m)",
            "static (m)", "at x (m)", "DAF");
     for (size_t i = 0; i < n; i++) {
-        ttbi_span_result r;
-        if (ttbi_sim_span_result(sim, i, &r) != TTBI_OK) continue;
+        ttbi_span_result r = {.size = sizeof r};
+        if (ttbi_sim_span_result(sim, i, &r, NULL) != TTBI_OK) continue;
         printf("  %-4zu %8.2f - %8.2f %12.6e %9.2f %12.6e %9.2f %8.4f\n", i + 1, r.x_begin_m,
                r.x_end_m, r.dynamic_m, r.x_dynamic_m, r.static_m, r.x_static_m, r.daf);
     }
@@ -56,8 +56,8 @@ void cli_report_checks(const ttbi_sim *sim)
     printf("  %-22s %-6s %11s %11s %8s %-5s %9s %10s  %s\n", "check", "unit", "value", "limit",
            "margin", "pass", "x (m)", "t (s)", "where; source of the limit");
     for (size_t i = 0; i < n; i++) {
-        ttbi_check_result c;
-        if (ttbi_sim_check_result(sim, i, &c) != TTBI_OK) continue;
+        ttbi_check_result c = {.size = sizeof c};
+        if (ttbi_sim_check_result(sim, i, &c, NULL) != TTBI_OK) continue;
         char margin[16], x[16], t[16];
         number_or_dash(margin, sizeof margin, "%+.1f %%", 100.0 * c.margin);
         number_or_dash(x, sizeof x, "%.2f", c.x_m);

@@ -52,14 +52,15 @@ int sweep_run_point(const ttbi_study *s, const char *dir, size_t point,
 {
     char point_dir[1100], buf[2048];
     sweep_point_dir(s, dir, point, point_dir, sizeof point_dir);
-    const char *sets[64];
-    size_t n_sets = ttbi_study_point_overrides(s, point, sets, 64);
+    const char *sets[TTBI_MAX_OVERRIDES];
+    size_t n_sets = 0;
     ttbi_case *c = NULL;
     ttbi_sim *sim = NULL;
     ttbi_error err;
-    ttbi_limits limits;
-    ttbi_limits_default(&limits);
-    ttbi_status st = ttbi_study_point_case(s, point, &c, &err);
+    ttbi_limits limits = {.size = sizeof limits};
+    ttbi_status st = ttbi_study_point_overrides(s, point, sets, TTBI_MAX_OVERRIDES, &n_sets, &err);
+    if (st == TTBI_OK) st = ttbi_limits_default(&limits, &err);
+    if (st == TTBI_OK) st = ttbi_study_point_case(s, point, &c, &err);
     if (st == TTBI_OK) st = ttbi_case_check_limits(c, &limits, NULL, &err);
     if (st == TTBI_OK && make_dir(point_dir) != 0) {
         snprintf(err.message, sizeof err.message, "cannot create directory '%.900s': %s",

@@ -120,7 +120,8 @@ static int parse_args(int argc, char **argv, cli_args *a)
     memset(a, 0, sizeof *a);
     a->n_modes = 10;
     a->tol = (crosscheck_tolerances){0.5, 3.0, 2.0};
-    ttbi_limits_default(&a->limits);
+    a->limits.size = sizeof a->limits;
+    if (ttbi_limits_default(&a->limits, NULL) != TTBI_OK) return -1;
     if (argc < 2) return -1;
     a->command = argv[1];
     for (int i = 2; i < argc; i++) {
@@ -216,7 +217,7 @@ static int load_within_limits(const cli_args *a, ttbi_case **c, ttbi_estimate *e
 static int command_check(const cli_args *a)
 {
     ttbi_case *c;
-    ttbi_estimate est;
+    ttbi_estimate est = {.size = sizeof est};
     int code = load(a, &c);
     if (code != EXIT_OK) return code;
     ttbi_error err;
@@ -229,8 +230,8 @@ static int command_check(const cli_args *a)
     }
     ttbi_sim *sim;
     if ((st = ttbi_sim_create(c, &sim, &err)) == TTBI_OK) {
-        ttbi_stats s;
-        ttbi_sim_stats(sim, &s);
+        ttbi_stats s = {.size = sizeof s};
+        st = ttbi_sim_stats(sim, &s, &err);
         printf("case %s: valid\n", ttbi_case_name(c));
         cli_report_model(&s);
         cli_report_warnings(sim);
@@ -260,7 +261,7 @@ static int run_into(const cli_args *a, const ttbi_case *c, ttbi_sim *sim)
         printf("wrote %s/history.csv and %s/summary.yaml\n", a->out_dir, a->out_dir);
         return EXIT_OK;
     }
-    cli_print_stopped(&err, st, a->out_dir, ttbi_sim_time_done(sim));
+    cli_print_stopped(&err, st, a->out_dir, ttbi_sim_time_s(sim));
     return st == TTBI_ERR_CANCELLED && cli_signal_received() ? cli_signal_exit_code()
                                                               : cli_exit_code(st);
 }
@@ -272,7 +273,7 @@ static int command_run(const cli_args *a)
         return EXIT_BAD_INPUT;
     }
     ttbi_case *c;
-    ttbi_estimate est;
+    ttbi_estimate est = {.size = sizeof est};
     int code = load_within_limits(a, &c, &est);
     if (code != EXIT_OK) return code;
     ttbi_sim *sim = NULL;

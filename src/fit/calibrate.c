@@ -18,6 +18,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "base/api_struct.h"
 #include "base/error.h"
 #include "fit/fit.h"
 
@@ -374,22 +375,29 @@ static ttbi_status calibrate_owned(const ttbi_calibration_spec *s, const fit_pro
     return status;
 }
 
+/* The caller's spec and result are growable (ttbi.h): the fit reads a full copy of the spec and
+ * fills a full result, of which the caller's size bytes are copied out (every member that owns
+ * memory lies within the 0.3.0 size). */
 ttbi_status ttbi_calibrate(const ttbi_calibration_spec *spec, ttbi_calibration_result *out,
                            ttbi_error *err)
 {
     struct timespec t0, t1;
     fit_problem p;
     error_clear(err);
-    if (spec == NULL || out == NULL) {
-        error_set(err, NULL, 0, 0, "ttbi_calibrate: spec and out must not be NULL");
-        return TTBI_ERR_INPUT;
-    }
-    memset(out, 0, sizeof *out);
+    TRY(API_STRUCT_CHECK(ttbi_calibration_spec, spec, "ttbi_calibrate", err));
+    TRY(API_STRUCT_CHECK(ttbi_calibration_result, out, "ttbi_calibrate", err));
+    ttbi_calibration_spec full_spec;
+    api_struct_copy_in(&full_spec, sizeof full_spec, spec);
+    ttbi_calibration_result result;
+    memset(&result, 0, sizeof result);
+    result.size = sizeof result;
+    api_struct_copy_out(out, &result, out->size);
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    TRY(fit_problem_init(spec, &p, err));
-    ttbi_status status = calibrate_owned(spec, &p, out, err);
+    TRY(fit_problem_init(&full_spec, &p, err));
+    ttbi_status status = calibrate_owned(&full_spec, &p, &result, err);
     clock_gettime(CLOCK_MONOTONIC, &t1);
-    out->wall_time_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    result.wall_time_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    api_struct_copy_out(out, &result, out->size);
     return status;
 }
 
@@ -401,5 +409,9 @@ void ttbi_calibration_result_free(ttbi_calibration_result *r)
     free(r->measured);
     free(r->initial_model);
     free(r->fitted_model);
-    memset(r, 0, sizeof *r);
+    size_t size = r->size;
+    size_t zeroed = size < API_MIN_ttbi_calibration_result ? API_MIN_ttbi_calibration_result
+                  : size > sizeof *r ? sizeof *r : size;
+    memset(r, 0, zeroed);
+    r->size = size;
 }

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/api_struct.h"
 #include "base/error.h"
 #include "fit/fit.h"
 
@@ -189,11 +190,9 @@ static ttbi_status read_file(const char *path, owned_record *r, ttbi_error *err)
 ttbi_status ttbi_record_load(const char *path, ttbi_record **out, ttbi_error *err)
 {
     error_clear(err);
-    if (out != NULL) *out = NULL;
-    if (path == NULL || out == NULL) {
-        error_set(err, NULL, 0, 0, "ttbi_record_load: path and out must not be NULL");
-        return TTBI_ERR_INPUT;
-    }
+    TRY(api_require(out, "ttbi_record_load", "out", err));
+    *out = NULL;
+    TRY(api_require(path, "ttbi_record_load", "path", err));
     owned_record *r = calloc(1, sizeof *r);
     if (r == NULL) return error_nomem(err, "a record");
     snprintf(r->file, sizeof r->file, "%s", path);

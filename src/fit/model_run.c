@@ -58,15 +58,15 @@ static int keep_step(void *user, double t_s, const double *values, size_t n_valu
 
 static ttbi_status run_sim(const fit_source *src, ttbi_sim *sim, model_history *h, ttbi_error *err)
 {
-    ttbi_stats stats;
-    ttbi_sim_stats(sim, &stats);
+    ttbi_stats stats = {.size = sizeof stats};
+    TRY(ttbi_sim_stats(sim, &stats, err));
     h->capacity = (size_t)stats.n_steps_planned + 2;
     h->n_columns = src->n_probes;
     h->t_s = malloc(h->capacity * sizeof *h->t_s);
     h->values = malloc(h->capacity * (h->n_columns ? h->n_columns : 1) * sizeof *h->values);
     if (h->t_s == NULL || h->values == NULL) return error_nomem(err, "a run's probe histories");
     collector c = {.src = src, .h = h};
-    TRY(ttbi_sim_set_observer(sim, keep_step, &c));
+    TRY(ttbi_sim_set_observer(sim, keep_step, &c, err));
     ttbi_status status = ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, err);
     if (status == TTBI_ERR_CANCELLED && h->n_steps == h->capacity) {
         error_set(err, NULL, 0, 0, "a run gave more output steps than it planned (%zu)",

@@ -21,6 +21,7 @@
 
 #include "case/case.h"
 #include "model/bridge_mesh.h"
+#include "base/api_struct.h"
 #include "base/error.h"
 
 enum {
@@ -110,7 +111,8 @@ static int dense_modes(const ttbi_case *c)
     return for_rayleigh || for_checks;
 }
 
-void ttbi_case_estimate(const ttbi_case *c, ttbi_estimate *out)
+/* The estimate of c's run, whole. */
+static void estimate(const ttbi_case *c, ttbi_estimate *out)
 {
     double n_bridge = bridge_dofs(&c->bridge), n_rail = rail_dofs(c);
     double n_vehicle, n_wheels, train_m;
@@ -126,6 +128,7 @@ void ttbi_case_estimate(const ttbi_case *c, ttbi_estimate *out)
     double steps = ceil(t_s / c->solver.dt_s - 1e-9);
     double travel_m = c->train.speed_m_s * t_s + train_m + n_rail / 2.0 * h_m;
     *out = (ttbi_estimate){
+        .size = sizeof *out,
         .n_dof_total = n,
         .n_wheels = n_wheels,
         .nnz_matrix = nnz,
@@ -141,21 +144,42 @@ void ttbi_case_estimate(const ttbi_case *c, ttbi_estimate *out)
     };
 }
 
-void ttbi_limits_default(ttbi_limits *out)
+ttbi_status ttbi_case_estimate(const ttbi_case *c, ttbi_estimate *out, ttbi_error *err)
 {
+    error_clear(err);
+    TRY(api_require(c, "ttbi_case_estimate", "c", err));
+    TRY(API_STRUCT_CHECK(ttbi_estimate, out, "ttbi_case_estimate", err));
+    ttbi_estimate e;
+    estimate(c, &e);
+    api_struct_copy_out(out, &e, out->size);
+    return TTBI_OK;
+}
+
+ttbi_status ttbi_limits_default(ttbi_limits *out, ttbi_error *err)
+{
+    error_clear(err);
+    TRY(API_STRUCT_CHECK(ttbi_limits, out, "ttbi_limits_default", err));
     long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGESIZE);
     double physical = pages > 0 && page_size > 0 ? (double)pages * (double)page_size : 4e9;
-    out->max_memory_bytes = MEMORY_FRACTION * physical;
-    out->max_dof_steps = DEFAULT_MAX_DOF_STEPS;
+    ttbi_limits l = {.size = sizeof l, .max_memory_bytes = MEMORY_FRACTION * physical,
+                     .max_dof_steps = DEFAULT_MAX_DOF_STEPS};
+    api_struct_copy_out(out, &l, out->size);
+    return TTBI_OK;
 }
 
 ttbi_status ttbi_case_check_limits(const ttbi_case *c, const ttbi_limits *limits,
                                    ttbi_estimate *out, ttbi_error *err)
 {
     error_clear(err);
+    TRY(api_require(c, "ttbi_case_check_limits", "c", err));
+    TRY(API_STRUCT_CHECK(ttbi_limits, limits, "ttbi_case_check_limits", err));
+    if (out != NULL) TRY(API_STRUCT_CHECK(ttbi_estimate, out, "ttbi_case_check_limits", err));
+    ttbi_limits full_limits;
+    api_struct_copy_in(&full_limits, sizeof full_limits, limits);
+    limits = &full_limits;
     ttbi_estimate e;
-    ttbi_case_estimate(c, &e);
-    if (out != NULL) *out = e;
+    estimate(c, &e);
+    if (out != NULL) api_struct_copy_out(out, &e, out->size);
     if (e.memory_bytes > limits->max_memory_bytes) {
         double n_bridge = bridge_dofs(&c->bridge);
         char dense[160] = "";

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/api_struct.h"
 #include "base/error.h"
 #include "base/safe_file.h"
 #include "model/irregularity_spectrum.h"
@@ -105,10 +106,8 @@ static ttbi_status write_for_case(const ttbi_case *c, irregularity_model *m, con
 ttbi_status ttbi_irregularity_write(const ttbi_case *c, const char *dir, ttbi_error *err)
 {
     error_clear(err);
-    if (c == NULL || dir == NULL) {
-        error_set(err, NULL, 0, 0, "ttbi_irregularity_write: c and dir must not be NULL");
-        return TTBI_ERR_INPUT;
-    }
+    TRY(api_require(c, "ttbi_irregularity_write", "c", err));
+    TRY(api_require(dir, "ttbi_irregularity_write", "dir", err));
     irregularity_model m;
     memset(&m, 0, sizeof m);
     ttbi_status status = write_for_case(c, &m, dir, err);

@@ -6,6 +6,7 @@
 #include <stdio.h>
 
 #include "assemble/modes.h"
+#include "base/api_struct.h"
 #include "base/error.h"
 #include "base/safe_file.h"
 
@@ -54,7 +55,10 @@ ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *freq_Hz, int
                               size_t *n_out, const char *dir, ttbi_error *err)
 {
     error_clear(err);
+    TRY(api_require(n_out, "ttbi_bridge_modes", "n_out", err));
     *n_out = 0;
+    TRY(api_require(c, "ttbi_bridge_modes", "c", err));
+    if (n > 0) TRY(api_require(freq_Hz, "ttbi_bridge_modes", "freq_Hz", err));
     bridge_mesh mesh;
     TRY(bridge_mesh_build(&c->bridge, &mesh, err));
     ttbi_status status = modes_of_mesh(&mesh, n, freq_Hz, vertical, n_out, dir, err);

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "assemble/modes.h"
+#include "base/api_struct.h"
 #include "base/error.h"
 #include "solve/quasi_static.h"
 #include "solve/simulation.h"
@@ -114,41 +115,62 @@ ttbi_status sim_checks_write(const sim_checks *k, const coupled_system *s, const
 
 size_t ttbi_sim_check_count(const ttbi_sim *sim)
 {
+    if (sim == NULL) return 0;
     const sim_checks *k = sim_checks_of(sim);
     return k->finished ? (size_t)k->results.n_checks : 0;
 }
 
-ttbi_status ttbi_sim_check_result(const ttbi_sim *sim, size_t i, ttbi_check_result *out)
+ttbi_status ttbi_sim_check_result(const ttbi_sim *sim, size_t i, ttbi_check_result *out,
+                                  ttbi_error *err)
 {
-    if (i >= ttbi_sim_check_count(sim)) return TTBI_ERR_INPUT;
+    error_clear(err);
+    TRY(api_require(sim, "ttbi_sim_check_result", "sim", err));
+    TRY(API_STRUCT_CHECK(ttbi_check_result, out, "ttbi_sim_check_result", err));
+    TRY(api_index_check(i, ttbi_sim_check_count(sim), "ttbi_sim_check_result", "sim", "checks",
+                        err));
     const check_result *c = &sim_checks_of(sim)->results.checks[i];
-    *out = (ttbi_check_result){.name = c->name, .unit = c->unit, .source = c->source,
-                               .where = c->where, .value = c->value, .limit = c->limit,
-                               .margin = c->margin, .pass = c->pass, .x_m = c->x_m, .t_s = c->t_s};
+    ttbi_check_result r = {.size = sizeof r, .name = c->name, .unit = c->unit,
+                           .source = c->source, .where = c->where, .value = c->value,
+                           .limit = c->limit, .margin = c->margin, .pass = c->pass,
+                           .x_m = c->x_m, .t_s = c->t_s};
+    api_struct_copy_out(out, &r, out->size);
     return TTBI_OK;
 }
 
 size_t ttbi_sim_span_count(const ttbi_sim *sim)
 {
+    if (sim == NULL) return 0;
     const sim_checks *k = sim_checks_of(sim);
     return k->finished ? (size_t)k->results.n_spans : 0;
 }
 
-ttbi_status ttbi_sim_span_result(const ttbi_sim *sim, size_t i, ttbi_span_result *out)
+ttbi_status ttbi_sim_span_result(const ttbi_sim *sim, size_t i, ttbi_span_result *out,
+                                 ttbi_error *err)
 {
-    if (i >= ttbi_sim_span_count(sim)) return TTBI_ERR_INPUT;
+    error_clear(err);
+    TRY(api_require(sim, "ttbi_sim_span_result", "sim", err));
+    TRY(API_STRUCT_CHECK(ttbi_span_result, out, "ttbi_sim_span_result", err));
+    TRY(api_index_check(i, ttbi_sim_span_count(sim), "ttbi_sim_span_result", "sim", "spans",
+                        err));
     const span_daf *sp = &sim_checks_of(sim)->results.spans[i];
-    *out = (ttbi_span_result){.x_begin_m = sp->x_begin_m, .x_end_m = sp->x_end_m,
-                              .dynamic_m = sp->dynamic_m, .x_dynamic_m = sp->x_dynamic_m,
-                              .t_dynamic_s = sp->t_dynamic_s, .static_m = sp->static_m,
-                              .x_static_m = sp->x_static_m, .t_static_s = sp->t_static_s,
-                              .daf = sp->daf};
+    ttbi_span_result r = {.size = sizeof r, .x_begin_m = sp->x_begin_m, .x_end_m = sp->x_end_m,
+                          .dynamic_m = sp->dynamic_m, .x_dynamic_m = sp->x_dynamic_m,
+                          .t_dynamic_s = sp->t_dynamic_s, .static_m = sp->static_m,
+                          .x_static_m = sp->x_static_m, .t_static_s = sp->t_static_s,
+                          .daf = sp->daf};
+    api_struct_copy_out(out, &r, out->size);
     return TTBI_OK;
 }
 
-void ttbi_sim_deck_filter(const ttbi_sim *sim, ttbi_deck_filter *out)
+ttbi_status ttbi_sim_deck_filter(const ttbi_sim *sim, ttbi_deck_filter *out, ttbi_error *err)
 {
+    error_clear(err);
+    TRY(api_require(sim, "ttbi_sim_deck_filter", "sim", err));
+    TRY(API_STRUCT_CHECK(ttbi_deck_filter, out, "ttbi_sim_deck_filter", err));
     const deck_filter *f = &sim_checks_of(sim)->results.filter;
-    *out = (ttbi_deck_filter){.f1_Hz = f->f1_Hz, .f3_Hz = f->f3_Hz, .cutoff_Hz = f->cutoff_Hz,
-                              .from_case = f->from_case, .modes_skipped = f->modes_skipped};
+    ttbi_deck_filter r = {.size = sizeof r, .f1_Hz = f->f1_Hz, .f3_Hz = f->f3_Hz,
+                          .cutoff_Hz = f->cutoff_Hz, .from_case = f->from_case,
+                          .modes_skipped = f->modes_skipped};
+    api_struct_copy_out(out, &r, out->size);
+    return TTBI_OK;
 }

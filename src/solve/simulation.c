@@ -12,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "base/api_struct.h"
 #include "base/error.h"
 #include "base/safe_file.h"
 #include "solve/ida_integrator.h"
@@ -92,11 +93,9 @@ static void reset_results(ttbi_sim *sim)
 ttbi_status ttbi_sim_create(const ttbi_case *c, ttbi_sim **out, ttbi_error *err)
 {
     error_clear(err);
-    if (c == NULL || out == NULL) {
-        error_set(err, NULL, 0, 0, "ttbi_sim_create: c and out must not be NULL");
-        return TTBI_ERR_INPUT;
-    }
+    TRY(api_require(out, "ttbi_sim_create", "out", err));
     *out = NULL;
+    TRY(api_require(c, "ttbi_sim_create", "c", err));
     ttbi_sim *sim = calloc(1, sizeof *sim);
     if (sim == NULL) return error_nomem(err, "the simulation");
     sim->c = *c;
@@ -411,7 +410,7 @@ static ttbi_status keep_outcome(ttbi_sim *sim, ttbi_status status, ttbi_error *e
 static ttbi_status null_sim(const char *function, ttbi_error *err)
 {
     error_clear(err);
-    error_set(err, NULL, 0, 0, "%s: sim must not be NULL", function);
+    error_set(err, NULL, 0, 0, "%s: sim is NULL", function);
     return TTBI_ERR_INPUT;
 }
 
@@ -527,9 +526,11 @@ ttbi_status ttbi_sim_advance(ttbi_sim *sim, double t_s, ttbi_error *err)
     return keep_outcome(sim, status, err);
 }
 
-ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, void *user)
+ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, void *user,
+                                  ttbi_error *err)
 {
-    if (sim == NULL) return TTBI_ERR_INPUT;
+    if (sim == NULL) return null_sim("ttbi_sim_set_observer", err);
+    error_clear(err);
     sim->observer = fn;
     sim->observer_user = user;
     return TTBI_OK;
@@ -537,12 +538,12 @@ ttbi_status ttbi_sim_set_observer(ttbi_sim *sim, ttbi_observer_fn fn, void *user
 
 double ttbi_sim_time_s(const ttbi_sim *sim)
 {
-    return sim->k_done > 0 ? (double)sim->k_done * sim->c.solver.dt_s : 0.0;
+    return sim != NULL ? sim->t_done_s : NAN;
 }
 
 double ttbi_sim_end_time_s(const ttbi_sim *sim)
 {
-    return sim->sys.t_end_s;
+    return sim != NULL ? sim->sys.t_end_s : NAN;
 }
 
 const ttbi_error *ttbi_sim_last_error(const ttbi_sim *sim)
@@ -550,61 +551,73 @@ const ttbi_error *ttbi_sim_last_error(const ttbi_sim *sim)
     return sim != NULL ? &sim->error : NULL;
 }
 
-void ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out)
+ttbi_status ttbi_sim_stats(const ttbi_sim *sim, ttbi_stats *out, ttbi_error *err)
 {
-    *out = sim->stats;
+    error_clear(err);
+    TRY(api_require(sim, "ttbi_sim_stats", "sim", err));
+    TRY(API_STRUCT_CHECK(ttbi_stats, out, "ttbi_sim_stats", err));
+    api_struct_copy_out(out, &sim->stats, out->size);
+    return TTBI_OK;
 }
 
 size_t ttbi_sim_probe_count(const ttbi_sim *sim)
 {
-    return (size_t)sim->c.outputs.n_probes;
+    return sim != NULL ? (size_t)sim->c.outputs.n_probes : 0;
 }
 
 const char *ttbi_sim_probe_name(const ttbi_sim *sim, size_t i)
 {
-    return i < (size_t)sim->c.outputs.n_probes ? sim->probes[i].spec->name : NULL;
+    return i < ttbi_sim_probe_count(sim) ? sim->probes[i].spec->name : NULL;
 }
 
 const char *ttbi_sim_probe_unit(const ttbi_sim *sim, size_t i)
 {
-    return i < (size_t)sim->c.outputs.n_probes ? sim->probes[i].unit : NULL;
+    return i < ttbi_sim_probe_count(sim) ? sim->probes[i].unit : NULL;
 }
 
-ttbi_status ttbi_sim_probe_values(const ttbi_sim *sim, double *values, size_t n)
+ttbi_status ttbi_sim_probe_values(const ttbi_sim *sim, double *values, size_t n,
+                                  ttbi_error *err)
 {
-    if (sim == NULL || (values == NULL && n > 0) || n > (size_t)sim->c.outputs.n_probes ||
-        !sim->sampled)
+    error_clear(err);
+    TRY(api_require(sim, "ttbi_sim_probe_values", "sim", err));
+    if (n > 0) TRY(api_require(values, "ttbi_sim_probe_values", "values", err));
+    if (n > ttbi_sim_probe_count(sim)) {
+        error_set(err, NULL, 0, 0, "ttbi_sim_probe_values: n is %zu; sim has %zu probes", n,
+                  ttbi_sim_probe_count(sim));
         return TTBI_ERR_INPUT;
-    memcpy(values, sim->values, n * sizeof *values);
+    }
+    if (!sim->sampled) {
+        error_set(err, NULL, 0, 0, "ttbi_sim_probe_values: no output step yet");
+        return TTBI_ERR_INPUT;
+    }
+    if (n > 0) memcpy(values, sim->values, n * sizeof *values);
     return TTBI_OK;
 }
 
-ttbi_status ttbi_sim_probe_result(const ttbi_sim *sim, size_t i, ttbi_probe_result *out)
+ttbi_status ttbi_sim_probe_result(const ttbi_sim *sim, size_t i, ttbi_probe_result *out,
+                                  ttbi_error *err)
 {
-    if (i >= (size_t)sim->c.outputs.n_probes) return TTBI_ERR_INPUT;
+    error_clear(err);
+    TRY(api_require(sim, "ttbi_sim_probe_result", "sim", err));
+    TRY(API_STRUCT_CHECK(ttbi_probe_result, out, "ttbi_sim_probe_result", err));
+    TRY(api_index_check(i, ttbi_sim_probe_count(sim), "ttbi_sim_probe_result", "sim", "probes",
+                        err));
     const probe *p = &sim->probes[i];
-    out->name = p->spec->name;
-    out->unit = p->unit;
-    out->max = p->max;
-    out->min = p->min;
-    out->abs_max = p->abs_max;
-    out->t_abs_max_s = p->t_abs_max_s;
+    ttbi_probe_result r = {.size = sizeof r, .name = p->spec->name, .unit = p->unit,
+                           .max = p->max, .min = p->min, .abs_max = p->abs_max,
+                           .t_abs_max_s = p->t_abs_max_s};
+    api_struct_copy_out(out, &r, out->size);
     return TTBI_OK;
 }
 
 size_t ttbi_sim_warning_count(const ttbi_sim *sim)
 {
-    return (size_t)sim->n_warnings;
+    return sim != NULL ? (size_t)sim->n_warnings : 0;
 }
 
 const char *ttbi_sim_warning(const ttbi_sim *sim, size_t i)
 {
-    return i < (size_t)sim->n_warnings ? sim->warnings[i] : NULL;
-}
-
-double ttbi_sim_time_done(const ttbi_sim *sim)
-{
-    return sim->t_done_s;
+    return i < ttbi_sim_warning_count(sim) ? sim->warnings[i] : NULL;
 }
 
 coupled_system *sim_system(ttbi_sim *sim)
@@ -639,19 +652,23 @@ const sim_checks *sim_checks_of(const ttbi_sim *sim)
 
 size_t ttbi_sim_reference_count(const ttbi_sim *sim)
 {
-    return (size_t)sim->c.n_references;
+    return sim != NULL ? (size_t)sim->c.n_references : 0;
 }
 
-ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i, ttbi_reference_result *out)
+ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i, ttbi_reference_result *out,
+                                      ttbi_error *err)
 {
-    if (i >= (size_t)sim->c.n_references) return TTBI_ERR_INPUT;
+    error_clear(err);
+    TRY(api_require(sim, "ttbi_sim_reference_result", "sim", err));
+    TRY(API_STRUCT_CHECK(ttbi_reference_result, out, "ttbi_sim_reference_result", err));
+    TRY(api_index_check(i, ttbi_sim_reference_count(sim), "ttbi_sim_reference_result", "sim",
+                        "reference values", err));
     const case_reference *r = &sim->c.references[i];
     const probe *p = &sim->probes[r->probe];
-    out->probe = p->spec->name;
-    out->unit = p->unit;
-    out->source = r->source;
-    out->reference = r->value;
-    out->run = p->abs_max;
-    out->difference_pct = r->value != 0.0 ? 100.0 * (p->abs_max - r->value) / r->value : NAN;
+    ttbi_reference_result result = {
+        .size = sizeof result, .probe = p->spec->name, .unit = p->unit, .source = r->source,
+        .reference = r->value, .run = p->abs_max,
+        .difference_pct = r->value != 0.0 ? 100.0 * (p->abs_max - r->value) / r->value : NAN};
+    api_struct_copy_out(out, &result, out->size);
     return TTBI_OK;
 }

@@ -423,13 +423,14 @@ static void child_run(const variant *v, int index, const char *work_dir, int cpu
         format_into(r->error, sizeof r->error, "%s: %s", ttbi_status_name(st), msg);
         goto done;
     }
-    ttbi_sim_stats(sim, &r->st);
+    r->st.size = sizeof r->st;
+    ttbi_sim_stats(sim, &r->st, NULL);
     r->rss_run_kb = peak_kb();
     r->rss_now_run_kb = resident_kb();
     size_t n_probes = ttbi_sim_probe_count(sim);
     for (size_t i = 0; i < n_probes && i < CASE_MAX_PROBES; i++) {
-        ttbi_probe_result pr;
-        if (ttbi_sim_probe_result(sim, i, &pr) == TTBI_OK)
+        ttbi_probe_result pr = {.size = sizeof pr};
+        if (ttbi_sim_probe_result(sim, i, &pr, NULL) == TTBI_OK)
             r->probe_abs_max[r->n_probes++] = pr.abs_max;
     }
     r->dt_s = c->solver.dt_s;

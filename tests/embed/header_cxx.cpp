@@ -1,6 +1,7 @@
 /*
  * header_cxx.cpp — ttbi.h from C++: the header compiles as C++ (extern "C", no C-only syntax),
- * the library links, and its version and error reporting work from a C++ host.
+ * the library links, and its version, error reporting and growable structs (size first) work
+ * from a C++ host.
  *
  * Build:  c++ -std=c++11 header_cxx.cpp $(pkg-config --cflags --libs ttbi) -o header_cxx
  */
@@ -23,5 +24,11 @@ int main()
     char text[2048];
     ttbi_error_format(&err, text, sizeof text);
     std::printf("ttbi %s from C++: %s: %s\n", ttbi_version(), ttbi_status_name(st), text);
-    return st == TTBI_ERR_INPUT && c == nullptr ? 0 : 1;
+    ttbi_limits limits = ttbi_limits();
+    limits.size = sizeof limits;
+    ttbi_status st_limits = ttbi_limits_default(&limits, &err);
+    return st == TTBI_ERR_INPUT && c == nullptr && st_limits == TTBI_OK &&
+                   limits.max_dof_steps > 0
+               ? 0
+               : 1;
 }

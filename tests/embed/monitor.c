@@ -101,7 +101,7 @@ int main(void)
     ttbi_case_free(c);
     if (st != TTBI_OK) return fail("model", &err);
     comparison cmp = {measured_m, 0, 0, 0, 0};
-    ttbi_sim_set_observer(sim, compare, &cmp);
+    st = ttbi_sim_set_observer(sim, compare, &cmp, &err);
     /* the host's clock: half a second at a time, as the records arrive */
     for (double t_s = 0.5; st == TTBI_OK && ttbi_sim_time_s(sim) < ttbi_sim_end_time_s(sim);
          t_s += 0.5)

@@ -19,9 +19,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     ttbi_case *c = NULL;
     ttbi_error err;
     if (ttbi_case_load(path, NULL, 0, &c, &err) == TTBI_OK) {
-        ttbi_limits limits;
-        ttbi_estimate e;
-        ttbi_limits_default(&limits);
+        ttbi_limits limits = {.size = sizeof limits};
+        ttbi_estimate e = {.size = sizeof e};
+        ttbi_limits_default(&limits, NULL);
         if (ttbi_case_check_limits(c, &limits, &e, &err) == TTBI_OK && !isfinite(e.memory_bytes))
             abort(); /* an accepted case has a finite estimate */
     }
