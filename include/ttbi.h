@@ -113,9 +113,8 @@ enum { TTBI_MAX_OVERRIDES = 64 };
 /* Load and validate a YAML case file (cases/README.md documents every key).
  *   path         the file; a relative irregularity.file in it is taken from the file's directory
  *   overrides    n_overrides "path.to.key=value" strings (at most TTBI_MAX_OVERRIDES) applied
- *                before validation,
- *                sequence items by index ("train.consist.0.count=3"); may be NULL when n is 0;
- *                not kept after the call
+ *                before validation, sequence items by index ("train.consist.0.count=3"); may be
+ *                NULL when n is 0; not kept after the call
  *   out          on success the new case, owned by the caller (ttbi_case_free); NULL on error
  *   err          may be NULL; on error the message and the file, line and column of the fault
  * Errors: TTBI_ERR_INPUT (invalid case or override, more than TTBI_MAX_OVERRIDES, NULL path or
