@@ -90,7 +90,10 @@ static size_t run_on_profile(const char *profile, ttbi_probe_result *out)
         fail_msg("%s:%ld:%ld: %s", err.file, err.line, err.column, err.message);
     size_t n = ttbi_sim_probe_count(sim);
     assert_true(n >= 2 && n <= MAX_PROBES);
-    for (size_t i = 0; i < n; i++) assert_int_equal(ttbi_sim_probe_result(sim, i, &out[i]), TTBI_OK);
+    for (size_t i = 0; i < n; i++) {
+        out[i] = (ttbi_probe_result){.size = sizeof out[i]};
+        assert_int_equal(ttbi_sim_probe_result(sim, i, &out[i], &err), TTBI_OK);
+    }
     ttbi_sim_free(sim);
     ttbi_case_free(c);
     return n;
