@@ -419,10 +419,11 @@ TTBI_API ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *fre
  * scale); the initial shift minimises the same misfit scanned over every shift at which the
  * record overlaps the initial run (a cross-correlation that keeps the amplitudes).
  * Peaks: the residual of each is (|model|max − value) / value; no shift.
- * rms_residual is sqrt(mean of the squared residuals), dimensionless.  The fit has converged
+ * rms_residual is sqrt(mean of the squared residuals), dimensionless.  The method stops
  * when a step moves every parameter by less than 1e-5 of itself, or an iteration lowers the
- * misfit by less than 1e-7 of itself.  A run that fails (diverges) fails the fit with its
- * status.
+ * misfit by less than 1e-7 of itself; the fit has converged when it stopped so and no value is
+ * at a bound (ttbi_fit_value.at_bound).  Its quality (fit_quality_ok) is judged apart.  A run
+ * that fails (diverges) fails the fit with its status.
  */
 enum { TTBI_FIT_MAX_KEYS = 8, TTBI_FIT_MAX_COLUMNS = 16 };
 
@@ -454,7 +455,7 @@ typedef struct {
 } ttbi_fit_key;
 
 /* A measured peak: the absolute maximum of a probe (its name, "bridge_midspan_disp", or its
- * history.csv column, "bridge_midspan_disp_m"), in the probe's unit, nonzero. */
+ * history.csv column, "bridge_midspan_disp_m"), in the probe's unit, positive. */
 typedef struct {
     const char *probe;
     double value;
@@ -487,6 +488,10 @@ typedef struct {
     double lo, hi;               /* the bounds used */
     double initial, value;       /* the starting and the fitted value, in the key's unit */
     double standard_error;       /* in the key's unit; NaN when not determined (n = m) */
+    /* 1: the value lies within 1e-3 · (hi − lo) of a bound — the fit was driven against it (the
+     * model matches better beyond), so the value is not a fit and its standard error, which
+     * dx/dp → 0 shrinks there, means nothing; widen the bounds or question the model. */
+    int at_bound;
 } ttbi_fit_value;
 
 /* The outcome.  The comparison table has n_rows rows of n_columns columns (the record's, or the
@@ -501,20 +506,37 @@ typedef struct {
     double initial_rms_residual, rms_residual;
     long runs;                   /* runs of the case the fit took */
     long iterations;
-    int converged;               /* 0: stopped at max_iterations (the values are the last ones) */
+    int converged;               /* 1: the method stopped on its tolerances and no value (nor the
+                                  * shift) is at a bound; 0: stopped at max_iterations (the
+                                  * values are the last ones) or a value at a bound */
     double wall_time_s;
     size_t n_rows, n_columns;
     char (*column_names)[80];    /* n_columns */
     double *t_s;                 /* n_rows */
     double *measured, *initial_model, *fitted_model;  /* n_rows × n_columns each */
+    /* The shift within 1e-3 of its range from a bound of it (the record barely overlaps the run). */
+    int time_shift_at_bound;
+    /* Whether the fitted model explains the measurement.  fit_quality_misfit is what is judged:
+     * for a record the rms residual (in units of each column's σ: a model that explains nothing,
+     * the record's mean, scores 1; a fit at the noise level scores the noise's σ / the column's σ),
+     * against fit_quality_threshold 0.5 (the model leaves at most a quarter of the record's
+     * variance unexplained); for peaks the largest |relative residual|, against 0.05 (at least
+     * as many peaks as keys: a model that can reach the peaks matches them far closer than 5 %,
+     * the scatter of a measured peak).  fit_quality_ok: misfit <= threshold. */
+    double fit_quality_misfit, fit_quality_threshold;
+    int fit_quality_ok;
 } ttbi_calibration_result;
 
 /* Fit spec->keys (see above) into *out (to be released with ttbi_calibration_result_free, also
  * after an error).  Errors: TTBI_ERR_INPUT (no or too many keys, a key that is not a number of
- * the case, bounds not lo < hi or not finite, a record column or peak probe that is not a probe
- * of the case, fewer peaks than keys, both or neither of record and peaks, jobs < 1), the
- * errors of ttbi_case_load and of the runs, TTBI_ERR_NOMEM, TTBI_ERR_CANCELLED.  Thread-safe:
- * uses only the spec and its own threads. */
+ * the case, a key outside the sections that describe the system — only bridge, track, train
+ * and irregularity keys may be fitted, not solver, outputs, checks or reference ones —, bounds
+ * not lo < hi or not finite, a record column or peak probe that is not a probe of the case, a
+ * peak value not positive, fewer peaks than keys, both or neither of record and peaks, jobs <
+ * 1), found before any run (out->runs 0); the errors of ttbi_case_load and of the runs,
+ * TTBI_ERR_NOMEM, TTBI_ERR_CANCELLED.  TTBI_OK is a finished fit, not a trusted one: trust it
+ * when converged and fit_quality_ok are both 1.  Thread-safe: uses only the spec and its own
+ * threads. */
 TTBI_API ttbi_status ttbi_calibrate(const ttbi_calibration_spec *spec,
                                     ttbi_calibration_result *out, ttbi_error *err);
 /* Release the arrays of a result and zero it (a zeroed result is harmless). */

@@ -6,6 +6,7 @@
 #include "case/case_schema.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define KM_H_PER_M_S 3.6
@@ -57,10 +58,12 @@ static const range R_DISTANCE_M = NONNEG_WITHIN(0.0, 1e6);
 
 /* DEST(T, member): where a field's value goes, the byte offset of member in T. */
 #define DEST(T, member) offsetof(T, member)
-#define SPEC(f) {f, sizeof f / sizeof f[0], NULL, NULL}
-#define VALIDATED_SPEC(f, check) {f, sizeof f / sizeof f[0], NULL, check}
-#define KINDED_SPEC(f, kinds, check) {f, sizeof f / sizeof f[0], kinds, check}
-#define NO_KEYS {NULL, 0, NULL, NULL}
+#define MAP_SPEC(f, kinds, check, fit) {f, sizeof f / sizeof f[0], kinds, check, fit}
+#define SPEC(f) MAP_SPEC(f, NULL, NULL, 0)
+#define VALIDATED_SPEC(f, check) MAP_SPEC(f, NULL, check, 0)
+#define KINDED_SPEC(f, kinds, check) MAP_SPEC(f, kinds, check, 0)
+#define NO_KEYS {NULL, 0, NULL, NULL, 0}
+#define FITTABLE 1 /* a section whose numbers a calibration may fit */
 
 #define NUMBER(k, pres, rng, def, unit_, doc_, dest)                                           \
     {.key = k, .type = V_NUMBER, .presence = pres, .range = rng, .default_value = def,         \
@@ -222,7 +225,7 @@ static const field_spec bridge_fields[] = {
     LIST("piers", OPTIONAL, &pier_spec, "piers", case_bridge, piers, n_piers, CASE_MAX_PIERS),
     MAP("damping", OPTIONAL, &damping_spec, "bridge damping", 0),
 };
-static const map_spec bridge_spec = SPEC(bridge_fields);
+static const map_spec bridge_spec = MAP_SPEC(bridge_fields, NULL, NULL, FITTABLE);
 
 /* track */
 static const field_spec rail_fields[] = {
@@ -256,7 +259,7 @@ static const field_spec track_fields[] = {
            "length over which a wheel entering or leaving the rail loads it gradually",
            DEST(case_track, end_ramp_m)),
 };
-static const map_spec track_spec = SPEC(track_fields);
+static const map_spec track_spec = MAP_SPEC(track_fields, NULL, NULL, FITTABLE);
 
 /* train */
 #define VEHICLE_NUMBER(k, rng, unit_, doc_, member) \
@@ -317,7 +320,7 @@ static const field_spec train_fields[] = {
     NUMBER("gravity_m_s2", OPTIONAL, &R_GRAVITY_M_S2, 9.81, "m/s^2", "gravitational acceleration",
            DEST(case_train, gravity_m_s2)),
 };
-static const map_spec train_spec = VALIDATED_SPEC(train_fields, validate_train);
+static const map_spec train_spec = MAP_SPEC(train_fields, NULL, validate_train, FITTABLE);
 
 /* irregularity */
 static const field_spec irregularity_fields[] = {
@@ -354,9 +357,8 @@ static const field_spec file_fields[] = {
 };
 static const map_spec irregularity_kind_specs[] = {NO_KEYS, SPEC(sine_fields), SPEC(psd_fields),
                                                    SPEC(file_fields)};
-static const map_spec irregularity_spec = KINDED_SPEC(irregularity_fields,
-                                                      irregularity_kind_specs,
-                                                      validate_irregularity);
+static const map_spec irregularity_spec = MAP_SPEC(irregularity_fields, irregularity_kind_specs,
+                                                   validate_irregularity, FITTABLE);
 
 /* solver */
 static const field_spec solver_fields[] = {
@@ -503,6 +505,21 @@ const char *schema_unit_noun(const char *unit)
     for (size_t i = 0; i < sizeof nouns / sizeof nouns[0]; i++)
         if (strcmp(unit, nouns[i].unit) == 0) return nouns[i].noun;
     return "value";
+}
+
+int schema_key_fittable(const char *key, char *sections, size_t size)
+{
+    size_t len = strcspn(key, "."), n = 0;
+    int fittable = 0;
+    if (sections != NULL && size > 0) sections[0] = '\0';
+    for (size_t i = 0; i < case_spec.n_fields; i++) {
+        const field_spec *f = &case_spec.fields[i];
+        if (f->sub == NULL || !f->sub->fittable) continue;
+        if (strlen(f->key) == len && strncmp(key, f->key, len) == 0) fittable = 1;
+        if (sections != NULL && n < size)
+            n += (size_t)snprintf(sections + n, size - n, "%s%s", n ? ", " : "", f->key);
+    }
+    return fittable;
 }
 
 int schema_kind_count(const map_spec *spec)

@@ -92,6 +92,10 @@ struct map_spec {
     const map_spec *kinds; /* the extra keys of each choice of the field "kind", or NULL */
     /* After every key is read: the checks that involve several keys, NULL if none. */
     ttbi_status (*validate)(const map_read *m);
+    /* A top-level section that describes the system (the structure, the track, the train, the
+     * irregularity): its numbers may be fitted by a calibration; 0 for the settings of the
+     * computation (solver, outputs, checks, reference). */
+    int fittable;
 };
 
 /* The top level of a case file. */
@@ -105,6 +109,9 @@ const field_spec *schema_find(const map_spec *spec, const char *key);
 const field_spec *schema_field(const map_spec *spec, int kind, const char *key);
 /* The field of key in a mapping of any kind (the kind is not known on an override's path). */
 const field_spec *schema_field_any_kind(const map_spec *spec, const char *key);
+/* Whether a key path (as an override names it: "bridge.stiffness_factor") lies in a fittable
+ * section; sections (size bytes, may be NULL) gets the fittable sections' names, ", "-separated. */
+int schema_key_fittable(const char *key, char *sections, size_t size);
 /* The number of kinds of a mapping with a "kind" (0 without). */
 int schema_kind_count(const map_spec *spec);
 /* The words of a vehicle kind and of a probe's quantity (not QTY_FORCE). */

@@ -1,14 +1,18 @@
 /*
  * cli_calibrate.c — `ttbi calibrate CASE.yaml (--measured FILE.csv | --peak PROBE=VALUE...)
- * --fit KEY[=LO:HI]... -o DIR [-j N] [--set k=v]... [--max-iterations N] [--force]` (issue 12):
- * the keys that make the case match a measured record or measured peaks (ttbi_calibrate).  Bad
- * input (exit 2; a case beyond the default size limits included) is found before any run and
- * leaves nothing; a directory holding another
- * calibration is refused without --force.  The fit writes DIR/calibration.yaml (printed too),
- * DIR/calibration.csv (measured, initial and fitted histories side by side),
- * DIR/fig_calibration.png and DIR/fitted/ (the fitted run's history.csv and summary.yaml); exit
- * 1 when it did not converge.  Progress on stderr: a live line on a terminal, a plain line per
- * iteration otherwise.
+ * --fit KEY[=LO:HI]... -o DIR [-j N] [--set k=v]... [--max-iterations N] [--force]` (README,
+ * "Calibration"): the keys that make the case match a measured record or measured peaks
+ * (ttbi_calibrate).  Bad input (exit 2; a case beyond the default size limits, a key that is
+ * not a property of the system, a peak not positive included) is found before any run and
+ * leaves nothing; a directory holding another calibration is refused without --force.  The fit
+ * writes DIR/calibration.yaml (printed too), DIR/calibration.csv (measured, initial and fitted
+ * histories side by side), DIR/fig_calibration.png and DIR/fitted/ (the fitted run's
+ * history.csv and summary.yaml), each file by the library's atomic writer.  Exit 0 for a
+ * trusted fit (converged, no value at a bound, fit quality good); exit 3 when the fit finished
+ * and its files are written but it is not to be trusted (not converged within
+ * --max-iterations, a value at a bound, or a poor fit quality: each said as a warning on stderr
+ * and under warnings: in calibration.yaml); exit 1 when a run or a file failed.  Progress on
+ * stderr: a live line on a terminal, a plain line per iteration otherwise.
  */
 #include <errno.h>
 #include <math.h>
@@ -19,9 +23,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/safe_file.h"
 #include "cli/cli.h"
 
-enum { MAX_SETS = 64, COMMAND_MAX = 4096 };
+/* EXIT_NOT_TRUSTED: the fit finished and wrote its files, but is not to be trusted. */
+enum { MAX_SETS = 64, COMMAND_MAX = 4096, EXIT_NOT_TRUSTED = 3, MAX_WARNINGS = TTBI_FIT_MAX_KEYS + 3 };
 
 typedef struct {
     const char *case_path, *measured, *out_dir;
@@ -81,9 +87,9 @@ static int parse_peak(const char *text, calibrate_args *a)
     char *end;
     if (len == 0 || len >= sizeof a->peak_names[0] || text[len] != '=')
         return bad("--peak %s: expected PROBE=VALUE", text);
-    double v = strtod(text + len + 1, &end);
-    if (end == text + len + 1 || *end != '\0' || !isfinite(v) || v == 0)
-        return bad("--peak %s: expected PROBE=VALUE with a finite, nonzero VALUE", text);
+    double v = strtod(text + len + 1, &end); /* its sign is judged by ttbi_calibrate */
+    if (end == text + len + 1 || *end != '\0' || !isfinite(v))
+        return bad("--peak %s: expected PROBE=VALUE with a finite VALUE", text);
     memcpy(a->peak_names[a->n_peaks], text, len);
     a->peak_names[a->n_peaks][len] = '\0';
     a->peaks[a->n_peaks] = (ttbi_fit_peak){.probe = a->peak_names[a->n_peaks], .value = v};
@@ -194,15 +200,64 @@ static double column_peak(const ttbi_calibration_result *r, const double *table,
     return m;
 }
 
-static void write_quoted(FILE *f, const char *key, const char *s)
+/* s as a YAML double-quoted string, then a newline. */
+static void write_string(FILE *f, const char *s)
 {
-    fprintf(f, "%s: \"", key);
+    fprintf(f, "\"");
     for (; *s; s++) fprintf(f, *s == '"' || *s == '\\' ? "\\%c" : "%c", *s);
     fprintf(f, "\"\n");
 }
 
+static void write_quoted(FILE *f, const char *key, const char *s)
+{
+    fprintf(f, "%s: ", key);
+    write_string(f, s);
+}
+
+/* Why a finished fit is not to be trusted, a sentence each (none: trusted). */
+typedef struct {
+    char text[MAX_WARNINGS][400];
+    size_t n;
+} fit_warnings;
+
+__attribute__((format(printf, 2, 3))) static void warn(fit_warnings *w, const char *fmt, ...)
+{
+    if (w->n == MAX_WARNINGS) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(w->text[w->n++], sizeof w->text[0], fmt, ap);
+    va_end(ap);
+}
+
+static void judge(const calibrate_args *a, const ttbi_calibration_result *r, fit_warnings *w)
+{
+    int at_bound = r->time_shift_at_bound;
+    w->n = 0;
+    for (size_t k = 0; k < r->n_keys; k++) {
+        const ttbi_fit_value *v = &r->fitted[k];
+        if (!v->at_bound) continue;
+        at_bound = 1;
+        warn(w, "%s = %.9g is at a bound of [%.9g, %.9g]: the measurement asks for a value "
+             "beyond it (widen the bounds, or the model misses something); not a fitted value",
+             v->key, v->value, v->lo, v->hi);
+    }
+    if (r->time_shift_at_bound)
+        warn(w, "the time shift %.9g s is at a bound of the shifts at which the record overlaps "
+             "the run", r->time_shift_s);
+    if (!r->converged && !at_bound)
+        warn(w, "the fit did not converge in %ld iterations (the last values are written)",
+             r->iterations);
+    if (!r->fit_quality_ok && a->measured != NULL)
+        warn(w, "poor fit: the rms residual %.3g (in units of each record column's standard "
+             "deviation; 1 explains nothing) is above %g", r->fit_quality_misfit,
+             r->fit_quality_threshold);
+    else if (!r->fit_quality_ok)
+        warn(w, "poor fit: a fitted peak is %.3g %% from its measured value, more than %g %%",
+             100 * r->fit_quality_misfit, 100 * r->fit_quality_threshold);
+}
+
 static void write_yaml(FILE *f, const calibrate_args *a, const ttbi_calibration_result *r,
-                       const char *case_name)
+                       const char *case_name, const fit_warnings *w)
 {
     write_quoted(f, "case", case_name);
     write_quoted(f, "command", a->command);
@@ -226,17 +281,29 @@ static void write_yaml(FILE *f, const calibrate_args *a, const ttbi_calibration_
         print_number(f, v->value);
         fprintf(f, ", standard_error: ");
         print_number(f, v->standard_error);
-        fprintf(f, ", initial: %.9g, lo: %.9g, hi: %.9g}\n", v->initial, v->lo, v->hi);
+        fprintf(f, ", initial: %.9g, lo: %.9g, hi: %.9g, at_bound: %s}\n", v->initial, v->lo,
+                v->hi, v->at_bound ? "true" : "false");
     }
     if (r->has_time_shift) {
         fprintf(f, "time_shift_s: %.9g\ntime_shift_standard_error_s: ", r->time_shift_s);
         print_number(f, r->time_shift_standard_error_s);
         fprintf(f, "\ninitial_time_shift_s: %.9g\n", r->initial_time_shift_s);
+        fprintf(f, "time_shift_at_bound: %s\n", r->time_shift_at_bound ? "true" : "false");
     }
     fprintf(f, "rms_residual: %.9g\ninitial_rms_residual: %.9g\n", r->rms_residual,
             r->initial_rms_residual);
-    fprintf(f, "runs: %ld\niterations: %ld\nconverged: %s\nwall_time_s: %.3f\n", r->runs,
-            r->iterations, r->converged ? "true" : "false", r->wall_time_s);
+    fprintf(f, "fit_quality:\n  judged: %s\n  value: %.9g\n  threshold: %.9g\n  verdict: %s\n",
+            a->measured != NULL ? "rms_residual" : "largest_relative_peak_residual",
+            r->fit_quality_misfit, r->fit_quality_threshold, r->fit_quality_ok ? "good" : "poor");
+    fprintf(f, "runs: %ld\niterations: %ld\nconverged: %s\n", r->runs, r->iterations,
+            r->converged ? "true" : "false");
+    fprintf(f, "trusted: %s\n", w->n == 0 ? "true" : "false");
+    if (w->n > 0) fprintf(f, "warnings:\n");
+    for (size_t i = 0; i < w->n; i++) {
+        fprintf(f, "  - ");
+        write_string(f, w->text[i]);
+    }
+    fprintf(f, "wall_time_s: %.3f\n", r->wall_time_s);
 }
 
 static void write_table(FILE *f, const ttbi_calibration_result *r)
@@ -257,24 +324,20 @@ static void write_table(FILE *f, const ttbi_calibration_result *r)
     }
 }
 
-/* DIR/NAME written under a temporary name and renamed when complete. */
-static int write_file(const char *dir, const char *name, const calibrate_args *a,
-                      const ttbi_calibration_result *r, const char *case_name)
+/* DIR/NAME by the library's atomic writer (never seen half-written). */
+static int write_file(const char *name, const calibrate_args *a, const ttbi_calibration_result *r,
+                      const char *case_name, const fit_warnings *w)
 {
-    char path[1200], tmp[1300];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    FILE *f = fopen(tmp, "w");
-    if (f == NULL) return fprintf(stderr, "ttbi: cannot write %s: %s\n", tmp, strerror(errno)), -1;
-    if (strstr(name, ".yaml")) write_yaml(f, a, r, case_name);
-    else write_table(f, r);
-    int failed = ferror(f) | (fclose(f) != 0);
-    if (failed || rename(tmp, path) != 0) {
-        fprintf(stderr, "ttbi: cannot write %s: %s\n", path, strerror(errno));
-        remove(tmp);
-        return -1;
+    safe_file f;
+    ttbi_error err;
+    ttbi_status st = safe_file_open(&f, a->out_dir, name, &err);
+    if (st == TTBI_OK) {
+        if (strstr(name, ".yaml")) write_yaml(f.file, a, r, case_name, w);
+        else write_table(f.file, r);
+        st = safe_file_commit(&f, &err);
     }
-    return 0;
+    if (st != TTBI_OK) cli_print_error(&err);
+    return st == TTBI_OK ? 0 : -1;
 }
 
 /* The fitted case run again with files into DIR/fitted (for `ttbi plot DIR/fitted`). */
@@ -303,15 +366,15 @@ static int run_fitted(const calibrate_args *a, const ttbi_calibration_result *r)
 }
 
 static int write_outputs(const calibrate_args *a, const ttbi_calibration_result *r,
-                         const char *case_name)
+                         const char *case_name, const fit_warnings *w)
 {
     if (cli_make_directory(a->out_dir) != 0) {
         fprintf(stderr, "ttbi: cannot create the output directory '%s': %s\n", a->out_dir,
                 strerror(errno));
         return EXIT_RUN_FAILED;
     }
-    if (write_file(a->out_dir, "calibration.csv", a, r, case_name) != 0 ||
-        write_file(a->out_dir, "calibration.yaml", a, r, case_name) != 0)
+    if (write_file("calibration.csv", a, r, case_name, w) != 0 ||
+        write_file("calibration.yaml", a, r, case_name, w) != 0)
         return EXIT_RUN_FAILED;
     int code = run_fitted(a, r);
     if (code != EXIT_OK) return code;
@@ -323,7 +386,7 @@ static int write_outputs(const calibrate_args *a, const ttbi_calibration_result 
     int rc = cli_gnuplot(a->out_dir, "calibration", vars);
     if (rc != 0) fprintf(stderr, "ttbi: %s\n", rc < 0 ? "gnuplot not found: no fig_calibration.png"
                                                       : "gnuplot failed on calibration.gp");
-    write_yaml(stdout, a, r, case_name);
+    write_yaml(stdout, a, r, case_name, w);
     printf("wrote %s/calibration.yaml, calibration.csv, %sfitted/\n", a->out_dir,
            rc == 0 ? "fig_calibration.png, " : "");
     return rc == 0 ? EXIT_OK : EXIT_RUN_FAILED;
@@ -349,13 +412,16 @@ static int fit_and_write(const calibrate_args *a, const ttbi_record *record)
     if (st == TTBI_OK) st = ttbi_calibrate(&spec, &r, &err);
     if (tty) fprintf(stderr, "\n");
     int code = st == TTBI_ERR_INPUT || st == TTBI_ERR_IO ? EXIT_BAD_INPUT : cli_exit_code(st);
+    fit_warnings w = {.n = 0};
     if (st != TTBI_OK) cli_print_error(&err);
-    else code = write_outputs(a, &r, ttbi_case_name(c));
-    if (st == TTBI_OK && !r.converged) {
-        fprintf(stderr, "ttbi: the calibration did not converge in %ld iterations (the last "
-                "values are written)\n", r.iterations);
-        code = EXIT_RUN_FAILED;
+    else {
+        judge(a, &r, &w);
+        code = write_outputs(a, &r, ttbi_case_name(c), &w);
     }
+    for (size_t i = 0; i < w.n; i++) fprintf(stderr, "ttbi: warning: %s\n", w.text[i]);
+    if (w.n > 0) fprintf(stderr, "ttbi: the calibration is not to be trusted (exit %d)\n",
+                         code == EXIT_OK ? EXIT_NOT_TRUSTED : code);
+    if (code == EXIT_OK && w.n > 0) code = EXIT_NOT_TRUSTED;
     ttbi_calibration_result_free(&r);
     ttbi_case_free(c);
     return code;
@@ -367,7 +433,12 @@ int cli_calibrate(int argc, char **argv)
     if (parse(argc, argv, &a) != 0) {
         fprintf(stderr, "usage: ttbi calibrate CASE.yaml (--measured FILE.csv | --peak "
                 "PROBE=VALUE...) --fit KEY[=LO:HI]... -o DIR [-j N] [--set k=v]... "
-                "[--max-iterations N] [--force]\n");
+                "[--max-iterations N] [--force]\n"
+                "  KEY: a number of the bridge, track, train or irregularity sections; PROBE's "
+                "VALUE: a positive peak\n"
+                "  exit 0: a trusted fit; 3: finished and written but not trusted (not "
+                "converged, a value at a bound, or a poor fit quality); 1: a run failed; "
+                "2: bad input\n");
         return EXIT_BAD_INPUT;
     }
     int code = check_out_dir(&a);

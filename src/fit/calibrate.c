@@ -8,7 +8,8 @@
  * record overlaps the run (widened by 1 % each side), so it cannot drift where the model is
  * constant.  The run of the last evaluation is kept, so the Jacobian at an
  * accepted point costs only the difference runs.  Standard errors: σ_p² = (JᵀJ)⁻¹_pp χ²/(n − m)
- * (gsl_multifit_nlinear_covar), σ_x = |dx/dp| σ_p.
+ * (gsl_multifit_nlinear_covar), σ_x = |dx/dp| σ_p.  At the end, the values at a bound and the
+ * fit quality are judged (ttbi.h, ttbi_calibration_result).
  */
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
@@ -16,8 +17,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "base/clock.h"
 #include "base/error.h"
 #include "fit/fit.h"
 
@@ -28,6 +29,13 @@ static const double XTOL = 1e-5, GTOL = 1e-10, FTOL = 0.0;
  * data the parameters then sit within about sqrt(COST_RTOL) standard errors of the minimum, and
  * further iterations (each a run per key and one more) change nothing that is reported. */
 static const double COST_RTOL = 1e-7;
+/* A value within this fraction of its range from a bound is at the bound (ttbi.h,
+ * ttbi_fit_value.at_bound): the transform's dx/dp vanishes there, so a fit drawn beyond a bound
+ * creeps towards it and stops on its tolerances just inside. */
+static const double AT_BOUND_FRACTION = 1e-3;
+/* The fit quality's thresholds (ttbi.h, ttbi_calibration_result): the rms residual of a record
+ * in units of its columns' σ, the largest |relative residual| of peaks. */
+static const double RECORD_RMS_MAX = 0.5, PEAK_RESIDUAL_MAX = 0.05;
 
 /* GSL's default error handler aborts; the library must not.  Off before main (and before any
  * thread), as FFTW's planner is made thread-safe elsewhere. */
@@ -224,7 +232,37 @@ static ttbi_status standard_errors(fit_context *c, gsl_multifit_nlinear_workspac
     return TTBI_OK;
 }
 
-/* The fitted values, their errors, the fitted model in the table. */
+static int near_bound(double x, double lo, double hi)
+{
+    return x - lo <= AT_BOUND_FRACTION * (hi - lo) || hi - x <= AT_BOUND_FRACTION * (hi - lo);
+}
+
+/* Which values are at a bound (a fit with one has not converged) and the fit quality, from the
+ * final residuals r. */
+static void judge(const fit_context *c, const gsl_vector *r, ttbi_calibration_result *out)
+{
+    int at_bound = 0;
+    for (size_t k = 0; k < out->n_keys; k++) {
+        ttbi_fit_value *v = &out->fitted[k];
+        v->at_bound = near_bound(v->value, v->lo, v->hi);
+        at_bound |= v->at_bound;
+    }
+    if (c->has_shift)
+        out->time_shift_at_bound = near_bound(out->time_shift_s, c->shift_lo, c->shift_hi);
+    if (at_bound || out->time_shift_at_bound) out->converged = 0;
+    if (c->p->target.record != NULL) {
+        out->fit_quality_misfit = out->rms_residual;
+        out->fit_quality_threshold = RECORD_RMS_MAX;
+    } else {
+        out->fit_quality_misfit = 0.0;
+        for (size_t i = 0; i < c->n; i++)
+            out->fit_quality_misfit = fmax(out->fit_quality_misfit, fabs(gsl_vector_get(r, i)));
+        out->fit_quality_threshold = PEAK_RESIDUAL_MAX;
+    }
+    out->fit_quality_ok = out->fit_quality_misfit <= out->fit_quality_threshold;
+}
+
+/* The fitted values, their errors, the fitted model in the table, the judgement of the fit. */
 static ttbi_status finish(fit_context *c, gsl_multifit_nlinear_workspace *w,
                           ttbi_calibration_result *out)
 {
@@ -236,6 +274,7 @@ static ttbi_status finish(fit_context *c, gsl_multifit_nlinear_workspace *w,
     out->time_shift_s = shift_of(c, params);
     out->rms_residual = gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w)) / sqrt((double)c->n);
     TRY(standard_errors(c, w, params, out));
+    judge(c, gsl_multifit_nlinear_residual(w), out);
     TRY(take_base(c, x));
     model_column(out, &c->base, out->time_shift_s, out->fitted_model);
     return TTBI_OK;
@@ -377,7 +416,6 @@ static ttbi_status calibrate_owned(const ttbi_calibration_spec *s, const fit_pro
 ttbi_status ttbi_calibrate(const ttbi_calibration_spec *spec, ttbi_calibration_result *out,
                            ttbi_error *err)
 {
-    struct timespec t0, t1;
     fit_problem p;
     error_clear(err);
     if (spec == NULL || out == NULL) {
@@ -385,11 +423,10 @@ ttbi_status ttbi_calibrate(const ttbi_calibration_spec *spec, ttbi_calibration_r
         return TTBI_ERR_INPUT;
     }
     memset(out, 0, sizeof *out);
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    double t0_s = clock_monotonic_s();
     TRY(fit_problem_init(spec, &p, err));
     ttbi_status status = calibrate_owned(spec, &p, out, err);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    out->wall_time_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    out->wall_time_s = clock_monotonic_s() - t0_s;
     return status;
 }
 

@@ -1,6 +1,8 @@
 /*
  * fit_problem.c — a calibration spec made ready (ttbi.h, "calibration"): the spec's arguments
- * checked; each key's starting value read in the case (case_key_number) and its bounds (given,
+ * checked (a peak, an absolute maximum, is positive); each key's starting value read in the case
+ * (case_key_number), the key refused unless its section describes the system (the schema's
+ * fittable sections: not the solver's or the outputs' settings), and its bounds (given,
  * or half to twice that value); the case loaded once at the starting values (so every key and
  * value is validated before the first run); the record's columns or the peaks' probes found
  * among the case's probes, by name or history.csv column (name + "_" + unit, "m/s^2" → "m_s2");
@@ -12,6 +14,7 @@
 
 #include "base/error.h"
 #include "case/case.h"
+#include "case/case_schema.h"
 #include "fit/fit.h"
 
 static ttbi_status spec_error(ttbi_error *err, const char *what)
@@ -40,9 +43,11 @@ static ttbi_status check_spec(const ttbi_calibration_spec *s, ttbi_error *err)
     if (s->jobs < 1) return spec_error(err, "jobs must be at least 1");
     if (s->max_iterations < 0) return spec_error(err, "max_iterations must not be negative");
     for (size_t i = 0; i < s->n_peaks; i++)
-        if (s->peaks[i].probe == NULL || !isfinite(s->peaks[i].value) || s->peaks[i].value == 0) {
-            error_set(err, NULL, 0, 0, "peak %s: expected PROBE=VALUE with a finite, "
-                      "nonzero value", s->peaks[i].probe ? s->peaks[i].probe : "(null)");
+        if (s->peaks[i].probe == NULL || !isfinite(s->peaks[i].value) ||
+            !(s->peaks[i].value > 0)) {
+            error_set(err, NULL, 0, 0, "peak %s=%g: a measured peak is an absolute maximum; "
+                      "expected a finite, positive value",
+                      s->peaks[i].probe ? s->peaks[i].probe : "(null)", s->peaks[i].value);
             return TTBI_ERR_INPUT;
         }
     return TTBI_OK;
@@ -72,6 +77,17 @@ static ttbi_status key_bounds(const ttbi_fit_key *key, double x, double *lo, dou
     return TTBI_OK;
 }
 
+/* Only a key of the system (not a setting of the computation: solver, outputs, ...). */
+static ttbi_status check_fittable(const char *key, ttbi_error *err)
+{
+    char sections[128];
+    if (schema_key_fittable(key, sections, sizeof sections)) return TTBI_OK;
+    error_set(err, NULL, 0, 0, "fit key %s: section %.*s does not describe the system (it sets "
+              "up the computation, its outputs or checks) and cannot be fitted; expected a key of "
+              "the sections that may be fitted: %s", key, (int)strcspn(key, "."), key, sections);
+    return TTBI_ERR_INPUT;
+}
+
 static ttbi_status read_keys(const ttbi_calibration_spec *s, fit_problem *p, ttbi_error *err)
 {
     for (size_t k = 0; k < s->n_keys; k++) {
@@ -85,6 +101,7 @@ static ttbi_status read_keys(const ttbi_calibration_spec *s, fit_problem *p, ttb
         double x;
         TRY(case_key_number(s->case_path, s->case_yaml, s->case_yaml_len, s->overrides,
                             s->n_overrides, key, &x, err));
+        TRY(check_fittable(key, err));
         TRY(key_bounds(&s->keys[k], x, &p->lo[k], &p->hi[k], err));
         p->x0[k] = x > p->lo[k] && x < p->hi[k] ? x : 0.5 * (p->lo[k] + p->hi[k]);
         p->src.keys[k] = key;
