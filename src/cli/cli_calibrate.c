@@ -418,6 +418,7 @@ static int fit_and_write(const calibrate_args *a, const ttbi_record *record)
         judge(a, &r, &w);
         code = write_outputs(a, &r, ttbi_case_name(c), &w);
     }
+    fflush(stdout); /* the warnings after the report they qualify */
     for (size_t i = 0; i < w.n; i++) fprintf(stderr, "ttbi: warning: %s\n", w.text[i]);
     if (w.n > 0) fprintf(stderr, "ttbi: the calibration is not to be trusted (exit %d)\n",
                          code == EXIT_OK ? EXIT_NOT_TRUSTED : code);
