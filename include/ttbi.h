@@ -514,7 +514,7 @@ typedef struct {
     char (*column_names)[80];    /* n_columns */
     double *t_s;                 /* n_rows */
     double *measured, *initial_model, *fitted_model;  /* n_rows × n_columns each */
-    /* The shift within 1e-3 of its range from a bound of it (the record barely overlaps the run). */
+    /* The shift within 1e-3 of its range from a bound (the record barely overlaps the run). */
     int time_shift_at_bound;
     /* Whether the fitted model explains the measurement.  fit_quality_misfit is what is judged:
      * for a record the rms residual (in units of each column's σ: a model that explains nothing,

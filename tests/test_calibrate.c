@@ -273,7 +273,7 @@ static void test_peak_beyond_the_bounds_is_at_bound(void **state)
     assert_close(out.fitted[0].value, 0.8, 0, 1e-3 * 0.4);
     assert_int_equal(out.converged, 0);
     assert_int_equal(out.fit_quality_ok, 0);
-    assert_close(out.fit_quality_misfit, 1 - 0.5 / 0.8, 2e-2, 0); /* less the ~0.4 % amplification */
+    assert_close(out.fit_quality_misfit, 1 - 0.5 / 0.8, 2e-2, 0); /* less the amplification */
     ttbi_calibration_result_free(&out);
 }
 

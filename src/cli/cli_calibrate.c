@@ -26,8 +26,9 @@
 #include "base/safe_file.h"
 #include "cli/cli.h"
 
-/* EXIT_NOT_TRUSTED: the fit finished and wrote its files, but is not to be trusted. */
-enum { MAX_SETS = 64, COMMAND_MAX = 4096, EXIT_NOT_TRUSTED = 3, MAX_WARNINGS = TTBI_FIT_MAX_KEYS + 3 };
+enum { MAX_SETS = 64, COMMAND_MAX = 4096, MAX_WARNINGS = TTBI_FIT_MAX_KEYS + 3 };
+/* The exit status of a fit that finished and wrote its files but is not to be trusted. */
+enum { EXIT_NOT_TRUSTED = 3 };
 
 typedef struct {
     const char *case_path, *measured, *out_dir;
