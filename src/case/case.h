@@ -222,5 +222,9 @@ void case_track_defaults(case_track *t);
 ttbi_status case_key_number(const char *path, const char *yaml, size_t len,
                             const char *const *overrides, size_t n_overrides, const char *key,
                             double *out, ttbi_error *err);
+/* Whether a key path (as an override names it: "bridge.stiffness_factor") lies in a section
+ * that the schema marks fittable; sections (size bytes, may be NULL) gets the fittable
+ * sections' names, ", "-separated. */
+int case_key_fittable(const char *key, char *sections, size_t size);
 
 #endif /* TTBI_CASE_H */

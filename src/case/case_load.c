@@ -123,6 +123,21 @@ ttbi_status case_key_number(const char *path, const char *yaml, size_t len,
     return status;
 }
 
+int case_key_fittable(const char *key, char *sections, size_t size)
+{
+    size_t len = strcspn(key, "."), n = 0;
+    int fittable = 0;
+    if (sections != NULL && size > 0) sections[0] = '\0';
+    for (size_t i = 0; i < case_spec.n_fields; i++) {
+        const field_spec *f = &case_spec.fields[i];
+        if (f->sub == NULL || !f->sub->fittable) continue;
+        if (strlen(f->key) == len && strncmp(key, f->key, len) == 0) fittable = 1;
+        if (sections != NULL && n < size)
+            n += (size_t)snprintf(sections + n, size - n, "%s%s", n ? ", " : "", f->key);
+    }
+    return fittable;
+}
+
 ttbi_status ttbi_case_load(const char *path, const char *const *overrides, size_t n_overrides,
                            ttbi_case **out, ttbi_error *err)
 {

@@ -97,6 +97,10 @@ struct map_spec {
     const map_spec *kinds; /* the extra keys of each choice of the field "kind", or NULL */
     /* After every key is read: the checks that involve several keys, NULL if none. */
     ttbi_status (*validate)(const map_read *m);
+    /* A top-level section that describes the system (the structure, the track, the train, the
+     * irregularity): its numbers may be fitted by a calibration; 0 for the settings of the
+     * computation (solver, outputs, checks, reference). */
+    int fittable;
 };
 
 /* The top level of a case file. */

@@ -257,8 +257,8 @@ static const field_spec variant_fields[] = {
     {.key = "set", .type = V_OVERRIDES, .presence = OPTIONAL, .unit = "",
      .doc = "the variant's overrides", .offset = 0, .read = read_set},
 };
-static const map_spec variant_spec = {variant_fields, sizeof variant_fields / sizeof variant_fields[0],
-                                      NULL, NULL};
+static const map_spec variant_spec = {.fields = variant_fields,
+    .n_fields = sizeof variant_fields / sizeof variant_fields[0]};
 
 static const field_spec axis_fields[] = {
     {.key = "key", .type = V_TEXT, .presence = ONE_OF, .unit = "",
@@ -272,8 +272,9 @@ static const field_spec axis_fields[] = {
      .doc = "the variants of an axis of variants, or the key path of an axis of values",
      .sub = &variant_spec, .exclusive = "key", .offset = NO_DEST, .read = read_axis_variants},
 };
-static const map_spec axis_spec = {axis_fields, sizeof axis_fields / sizeof axis_fields[0], NULL,
-                                   validate_axis};
+static const map_spec axis_spec = {.fields = axis_fields,
+    .n_fields = sizeof axis_fields / sizeof axis_fields[0],
+    .validate = validate_axis};
 
 static const field_spec seeds_fields[] = {
     {.key = "count", .type = V_INTEGER, .presence = REQUIRED, .range = &R_SEED_COUNT,
@@ -281,8 +282,9 @@ static const field_spec seeds_fields[] = {
     {.key = "first", .type = V_SEED, .presence = OPTIONAL, .range = &R_SEED, .default_value = 1,
      .unit = "", .doc = "the first seed", .offset = offsetof(study_seeds, first)},
 };
-static const map_spec seeds_spec = {seeds_fields, sizeof seeds_fields / sizeof seeds_fields[0], NULL,
-                                    validate_seeds};
+static const map_spec seeds_spec = {.fields = seeds_fields,
+    .n_fields = sizeof seeds_fields / sizeof seeds_fields[0],
+    .validate = validate_seeds};
 
 static const field_spec study_fields[] = {
     {.key = "name", .type = V_NAME, .presence = OPTIONAL, .unit = "",
@@ -302,8 +304,9 @@ static const field_spec study_fields[] = {
      .doc = "a Monte Carlo over irregularity.seed", .sub = &seeds_spec,
      .offset = offsetof(ttbi_study, seeds)},
 };
-const map_spec study_spec = {study_fields, sizeof study_fields / sizeof study_fields[0], NULL,
-                             validate_study};
+const map_spec study_spec = {.fields = study_fields,
+    .n_fields = sizeof study_fields / sizeof study_fields[0],
+    .validate = validate_study};
 
 /* ---- the file ------------------------------------------------------------------------------ */
 
