@@ -43,7 +43,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <ida/ida.h>
 #include <klu.h>
@@ -52,6 +51,7 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include "base/clock.h"
 #include "base/error.h"
 
 _Static_assert(sizeof(sunindextype) == sizeof(SuiteSparse_long),
@@ -496,13 +496,6 @@ static void run_free(ida_run *s)
     free(s->roots_found);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* The work arrays, the mass factors, SUNDIALS and IDA, then the integration (s is released by
  * the caller, run_free). */
 static ttbi_status integrate(ida_run *s, const double *x0, const double *v0, double t_end_s,
@@ -521,7 +514,7 @@ ttbi_status ida_integrate(const ida_model *m, const double *x0, const double *v0
                           double output_dt_s, const ida_options *opt, ida_output_fn output,
                           void *user, ida_stats *stats, ttbi_error *err)
 {
-    const double start_s = now_s();
+    const double start_s = clock_monotonic_s();
     ida_stats local;
     if (stats == NULL) stats = &local;
     memset(stats, 0, sizeof *stats);
@@ -536,7 +529,7 @@ ttbi_status ida_integrate(const ida_model *m, const double *x0, const double *v0
     s.last_event_s = -INFINITY;
     ttbi_status status = integrate(&s, x0, v0, t_end_s, output_dt_s, opt, output, user, err);
     stats_total(&s, stats);
-    stats->wall_time_s = now_s() - start_s;
+    stats->wall_time_s = clock_monotonic_s() - start_s;
     run_free(&s);
     return status;
 }

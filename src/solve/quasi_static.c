@@ -11,16 +11,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "base/clock.h"
 #include "base/error.h"
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Static solution u (size s->n) at the current wheel positions, the contact set iterated. */
 static ttbi_status static_solve(coupled_system *s, klu_solver *klu, int max_iterations, double *u,
@@ -77,7 +70,7 @@ ttbi_status quasi_static_spans(coupled_system *s, const double *span_m, int n_sp
                                double step_s, const case_solver *solver, checks_results *out,
                                ttbi_error *err)
 {
-    double t0 = now_s(), x = 0.0;
+    double t0 = clock_monotonic_s(), x = 0.0;
     out->n_spans = n_spans;
     out->n_static_positions = 0;
     for (int j = 0; j < n_spans; j++) {
@@ -94,7 +87,7 @@ ttbi_status quasi_static_spans(coupled_system *s, const double *span_m, int n_sp
     ttbi_status status = sweep(s, &klu, step_s, solver->max_contact_iterations, u, out, err);
     klu_solver_free(&klu);
     free(u);
-    out->time_static_s = now_s() - t0;
+    out->time_static_s = clock_monotonic_s() - t0;
     if (status != TTBI_OK) out->n_spans = 0;
     return status;
 }

@@ -10,8 +10,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "base/clock.h"
 #include "base/error.h"
 #include "base/safe_file.h"
 #include "solve/ida_integrator.h"
@@ -49,13 +49,6 @@ struct ttbi_sim {
     int n_warnings;
     sim_checks checks; /* envelopes, dynamic amplification, code checks (issue 12) */
 };
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void model_stats(ttbi_sim *sim)
 {
@@ -158,20 +151,20 @@ static ttbi_status solve_once(ttbi_sim *sim, double a0, double a1, int with_hist
     coupled_system *s = &sim->sys;
     ttbi_stats *stats = &sim->stats;
     const size_t n = (size_t)s->n;
-    double t0 = now_s();
+    double t0 = clock_monotonic_s();
     if (with_history) memcpy(sim->x_new, sim->MuCw, n * sizeof *sim->x_new);
     else memset(sim->x_new, 0, n * sizeof *sim->x_new);
     system_fill_add(s, a0, a1, sim->x_new); /* F̂ = F + M u + C w */
-    double t1 = now_s();
+    double t1 = clock_monotonic_s();
     stats->time_refill_s += t1 - t0;
     TRY(klu_solver_factor(&sim->klu, &s->P, s->Ax, err));
-    double t2 = now_s();
+    double t2 = clock_monotonic_s();
     stats->time_refactor_s += t2 - t1;
     TRY(klu_solver_solve(&sim->klu, s->n, sim->x_new, err));
-    double t3 = now_s();
+    double t3 = clock_monotonic_s();
     stats->time_solve_s += t3 - t2;
     *changed = system_update_contacts(s, sim->x_new);
-    stats->time_contact_s += now_s() - t3;
+    stats->time_contact_s += clock_monotonic_s() - t3;
     return TTBI_OK;
 }
 
@@ -248,9 +241,9 @@ ttbi_status sim_newmark_step(ttbi_sim *sim, double t1_s, ttbi_error *err)
     coupled_system *s = &sim->sys;
     const newmark *nm = &sim->nm;
     if (system_move_wheels(s, t1_s)) TRY(system_pattern_update(s, err));
-    double t0 = now_s();
+    double t0 = clock_monotonic_s();
     newmark_history_product(nm, &s->P0, s->M0x, s->C0x, sim->x, sim->v, sim->a, sim->MuCw);
-    sim->stats.time_refill_s += now_s() - t0;
+    sim->stats.time_refill_s += clock_monotonic_s() - t0;
     TRY(singular_at(sim, t1_s, solve_with_contacts(sim, nm->a0, nm->a1, 1, err), err));
     TRY(check_finite(sim, t1_s, err));
     newmark_advance(nm, (long)s->n, sim->x_new, sim->x, sim->v, sim->a);
@@ -263,14 +256,14 @@ ttbi_status sim_newmark_step(ttbi_sim *sim, double t1_s, ttbi_error *err)
 static ttbi_status sample_probes(ttbi_sim *sim, double t_s, const double *x, const double *v,
                                  const double *a, FILE *history, ttbi_error *err)
 {
-    double t0 = now_s();
+    double t0 = clock_monotonic_s();
     int n = sim->c.outputs.n_probes;
     for (int i = 0; i < n; i++)
         sim->values[i] = probe_sample(&sim->probes[i], &sim->sys, x, v, a, t_s);
     sim_checks_sample(&sim->checks, &sim->sys, x, a, t_s);
     sim->sampled = 1;
     if (history != NULL) history_write_row(history, t_s, sim->values, n);
-    sim->stats.time_output_s += now_s() - t0;
+    sim->stats.time_output_s += clock_monotonic_s() - t0;
     if (sim->observer == NULL ||
         sim->observer(sim->observer_user, t_s, sim->values, (size_t)n) == 0)
         return TTBI_OK;
@@ -460,7 +453,7 @@ static ttbi_status finish_outputs(ttbi_sim *sim, const char *dir, safe_file *his
 static ttbi_status run(ttbi_sim *sim, const char *dir, const char *const *overrides_used,
                        size_t n_overrides, ttbi_progress_fn progress, void *user, ttbi_error *err)
 {
-    double t_start = now_s();
+    double t_start = clock_monotonic_s();
     TRY(start_over(sim, err));
     safe_file history = {.file = NULL};
     if (dir != NULL) {
@@ -469,7 +462,7 @@ static ttbi_status run(ttbi_sim *sim, const char *dir, const char *const *overri
     }
     ttbi_status status = integrate(sim, history.file, progress, user, err);
     solver_stats(sim);
-    sim->stats.wall_time_s = now_s() - t_start;
+    sim->stats.wall_time_s = clock_monotonic_s() - t_start;
     if (status == TTBI_OK) status = sim_checks_finish(&sim->checks, &sim->c, &sim->sys, err);
     return finish_outputs(sim, dir, &history, status, overrides_used, n_overrides, err);
 }
@@ -516,12 +509,12 @@ ttbi_status ttbi_sim_advance(ttbi_sim *sim, double t_s, ttbi_error *err)
 {
     if (sim == NULL) return null_sim("ttbi_sim_advance", err);
     error_clear(&sim->error);
-    double t_start = now_s();
+    double t_start = clock_monotonic_s();
     /* after the quasi-static sweep the system holds the sweep's pattern, not the run's */
     int finished = sim->checks.finished;
     ttbi_status status = advance(sim, t_s, &sim->error);
     if (!finished) solver_stats(sim);
-    sim->stats.wall_time_s += now_s() - t_start;
+    sim->stats.wall_time_s += clock_monotonic_s() - t_start;
     if (status == TTBI_OK && sim->k_done == sim->sys.n_steps)
         status = sim_checks_finish(&sim->checks, &sim->c, &sim->sys, &sim->error);
     return keep_outcome(sim, status, err);
