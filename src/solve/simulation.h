@@ -1,7 +1,7 @@
 /*
- * simulation.h — internal access to a simulation for the tests and the benchmarks: one static
- * solve, one Newmark step, the system and its KLU factorisation, and the state vectors.
- * Embedders use ttbi.h.
+ * simulation.h — the back doors into a simulation, for the tests and the benchmarks (internal):
+ * one static solve and one Newmark step (sim_step.c), the system, its KLU factorisation, the
+ * state vectors and the checks (sim_access.c).  Embedders use ttbi.h.
  */
 #ifndef TTBI_SIMULATION_H
 #define TTBI_SIMULATION_H

@@ -1,0 +1,147 @@
+/*
+ * sim_step.c — one step of the coupled system (paper §3.4, Fig. 3; src/MODEL.md "Integration"):
+ * the static equilibrium with the train standing at its start, and the Newmark-β step, each
+ * refilling the values, refactoring with KLU on the kept analysis (analysed again only when the
+ * system's pattern changes) and re-solving while any wheel changes its contact state
+ * (src/MODEL.md "Wheel–rail contact"); a singular matrix or a diverged state is reported with the
+ * DOF concerned.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "base/clock.h"
+#include "base/error.h"
+#include "solve/sim_private.h"
+
+/* A displacement beyond this (m) means the solution has blown up. */
+static const double divergence_limit_m = 100.0;
+
+/* The symbolic analysis of the current pattern: kept while the system's pattern stays, done
+ * again when it changed (a wheel left its window). */
+static ttbi_status analyse_pattern(ttbi_sim *sim, ttbi_error *err)
+{
+    if (sim->klu_pattern_version == sim->sys.pattern_version) return TTBI_OK;
+    TRY(klu_solver_analyze(&sim->klu, &sim->sys.P, err));
+    sim->klu_pattern_version = sim->sys.pattern_version;
+    return TTBI_OK;
+}
+
+/* One solve of K̂ x_new = F̂ with the current contact set (with_history = 0: F̂ = F, statics),
+ * then the contact states from x_new; *changed: how many wheels changed state. */
+static ttbi_status solve_once(ttbi_sim *sim, double a0, double a1, int with_history, long *changed,
+                              ttbi_error *err)
+{
+    coupled_system *s = &sim->sys;
+    ttbi_stats *stats = &sim->stats;
+    const size_t n = (size_t)s->n;
+    double t0 = clock_monotonic_s();
+    if (with_history) memcpy(sim->x_new, sim->MuCw, n * sizeof *sim->x_new);
+    else memset(sim->x_new, 0, n * sizeof *sim->x_new);
+    system_fill_add(s, a0, a1, sim->x_new); /* F̂ = F + M u + C w */
+    double t1 = clock_monotonic_s();
+    stats->time_refill_s += t1 - t0;
+    TRY(klu_solver_factor(&sim->klu, &s->P, s->Ax, err));
+    double t2 = clock_monotonic_s();
+    stats->time_refactor_s += t2 - t1;
+    TRY(klu_solver_solve(&sim->klu, s->n, sim->x_new, err));
+    double t3 = clock_monotonic_s();
+    stats->time_solve_s += t3 - t2;
+    *changed = system_update_contacts(s, sim->x_new);
+    stats->time_contact_s += clock_monotonic_s() - t3;
+    return TTBI_OK;
+}
+
+/* Solve K̂ x_new = F̂ with the current contact set, re-solving while any wheel changes state (at
+ * most max_contact_iterations solves); with_history = 0 for statics. */
+static ttbi_status solve_with_contacts(ttbi_sim *sim, double a0, double a1, int with_history,
+                                       ttbi_error *err)
+{
+    ttbi_stats *stats = &sim->stats;
+    TRY(analyse_pattern(sim, err));
+    for (int iter = 1;; iter++) {
+        long changed;
+        TRY(solve_once(sim, a0, a1, with_history, &changed, err));
+        if (changed == 0) return TTBI_OK;
+        if (iter >= sim->c.solver.max_contact_iterations) {
+            stats->n_contact_unsettled++;
+            return TTBI_OK;
+        }
+        stats->n_contact_resolves++;
+        if (iter == 1) stats->n_steps_resolved++;
+    }
+}
+
+/* A singular factorisation: say when, and which DOF has the first zero pivot. */
+static ttbi_status singular_at(ttbi_sim *sim, double t_s, ttbi_status status, ttbi_error *err)
+{
+    long col = (long)sim->klu.common.singular_col;
+    if (status != TTBI_ERR_SOLVER || col < 0 || col >= (long)sim->sys.n) return status;
+    char what[160], cause[sizeof err->message];
+    system_describe_dof(&sim->sys, (idx_t)col, what, sizeof what);
+    snprintf(cause, sizeof cause, "%s", err->message);
+    error_set(err, NULL, 0, 0, "singular at t = %.6f s, first zero pivot at %s: %.700s", t_s,
+              what, cause);
+    return status;
+}
+
+static ttbi_status check_finite(ttbi_sim *sim, double t_s, ttbi_error *err)
+{
+    for (idx_t i = 0; i < sim->sys.n; i++) {
+        double x = sim->x_new[i];
+        if (isfinite(x) && fabs(x) < divergence_limit_m) continue;
+        char what[160];
+        system_describe_dof(&sim->sys, i, what, sizeof what);
+        error_set(err, NULL, 0, 0, "diverged at t = %.6f s: %s = %g (limit %g m); try a smaller "
+                  "solver.dt_s", t_s, what, x, divergence_limit_m);
+        return TTBI_ERR_DIVERGED;
+    }
+    return TTBI_OK;
+}
+
+ttbi_status sim_static_equilibrium(ttbi_sim *sim, ttbi_error *err)
+{
+    system_move_wheels(&sim->sys, 0.0);
+    TRY(singular_at(sim, 0.0, solve_with_contacts(sim, 0.0, 0.0, 0, err), err));
+    TRY(check_finite(sim, 0.0, err));
+    memcpy(sim->x, sim->x_new, (size_t)sim->sys.n * sizeof *sim->x);
+    memset(sim->v, 0, (size_t)sim->sys.n * sizeof *sim->v);
+    memset(sim->a, 0, (size_t)sim->sys.n * sizeof *sim->a); /* M a = F − K x − C v = 0 */
+    return TTBI_OK;
+}
+
+/* Wheels (of vehicles with DOFs) out of contact now: one wheel-step each. */
+void sim_count_contact_losses(ttbi_sim *sim)
+{
+    const coupled_system *s = &sim->sys;
+    for (long k = 0; k < s->n_wheels; k++)
+        if (!s->wheels[k].in_contact && s->vehicles[s->wheels[k].vehicle].n_dof > 0)
+            sim->stats.n_contact_losses++;
+}
+
+/* One Newmark step from t to t + dt. */
+ttbi_status sim_newmark_step(ttbi_sim *sim, double t1_s, ttbi_error *err)
+{
+    coupled_system *s = &sim->sys;
+    const newmark *nm = &sim->nm;
+    if (system_move_wheels(s, t1_s)) TRY(system_pattern_update(s, err));
+    double t0 = clock_monotonic_s();
+    newmark_history_product(nm, &s->P0, s->M0x, s->C0x, sim->x, sim->v, sim->a, sim->MuCw);
+    sim->stats.time_refill_s += clock_monotonic_s() - t0;
+    TRY(singular_at(sim, t1_s, solve_with_contacts(sim, nm->a0, nm->a1, 1, err), err));
+    TRY(check_finite(sim, t1_s, err));
+    newmark_advance(nm, (long)s->n, sim->x_new, sim->x, sim->v, sim->a);
+    sim_count_contact_losses(sim);
+    return TTBI_OK;
+}
+
+void sim_solver_stats(ttbi_sim *sim)
+{
+    const klu_solver *k = &sim->klu;
+    ttbi_stats *stats = &sim->stats;
+    stats->n_analyses = k->n_analyses;
+    stats->n_factorisations = k->n_factorisations;
+    stats->n_refactorisations = k->n_refactorisations;
+    stats->nnz_lu = klu_solver_nnz_lu(k);
+    stats->nnz_matrix = (long)sim->sys.P.nnz;
+    stats->min_rcond = k->min_rcond;
+}
