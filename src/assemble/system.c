@@ -195,6 +195,17 @@ ttbi_status system_build(const ttbi_case *c, coupled_system *s, ttbi_error *err)
     return status;
 }
 
+/* The parts that move with the train: the wheels, the pattern and the values on it. */
+static void free_moving(coupled_system *s)
+{
+    free(s->wheels);
+    csc_free(&s->P);
+    free(s->map0);
+    free(s->base_x);
+    free(s->Ax);
+    free(s->touched);
+}
+
 void system_free(coupled_system *s)
 {
     bridge_mesh_free(&s->bridge);
@@ -202,17 +213,37 @@ void system_free(coupled_system *s)
     irregularity_free(s->irr);
     free(s->vehicles);
     free(s->vehicle_dof0);
-    free(s->wheels);
     csc_free(&s->P0);
     free(s->K0x);
     free(s->M0x);
     free(s->C0x);
-    csc_free(&s->P);
-    free(s->map0);
-    free(s->base_x);
-    free(s->Ax);
-    free(s->touched);
+    free_moving(s);
     memset(s, 0, sizeof *s);
+}
+
+ttbi_status system_scratch_create(const coupled_system *s, double t_s, coupled_system *scratch,
+                                  ttbi_error *err)
+{
+    *scratch = *s;
+    scratch->P = (csc_pattern){.n = 0};
+    scratch->map0 = scratch->touched = NULL;
+    scratch->base_x = scratch->Ax = NULL;
+    scratch->n_touched = scratch->touched_cap = 0;
+    size_t size = (size_t)s->n_wheels * sizeof *s->wheels;
+    scratch->wheels = malloc(size ? size : 1);
+    if (scratch->wheels == NULL) return error_nomem(err, "the wheels of a scratch system");
+    if (size > 0) memcpy(scratch->wheels, s->wheels, size);
+    for (long k = 0; k < s->n_wheels; k++) scratch->wheels[k].in_contact = 1;
+    system_move_wheels(scratch, t_s);
+    ttbi_status status = system_pattern_update(scratch, err);
+    if (status != TTBI_OK) system_scratch_free(scratch);
+    return status;
+}
+
+void system_scratch_free(coupled_system *scratch)
+{
+    free_moving(scratch);
+    memset(scratch, 0, sizeof *scratch);
 }
 
 /* ---- the windowed pattern ------------------------------------------------------------------ */

@@ -70,6 +70,14 @@ typedef struct {
 
 ttbi_status system_build(const ttbi_case *c, coupled_system *s, ttbi_error *err);
 void system_free(coupled_system *s);
+/* A scratch system for a pass of its own over the model of s (the quasi-static sweep): s's
+ * constant parts, shared and read only (s must outlive it), and a copy of s's wheels, all in
+ * contact at their positions of time t_s, with a pattern and values of its own.  s is not
+ * changed; on failure nothing is left to free. */
+ttbi_status system_scratch_create(const coupled_system *s, double t_s, coupled_system *scratch,
+                                  ttbi_error *err);
+/* Free what the scratch system owns (not s's constant parts). */
+void system_scratch_free(coupled_system *scratch);
 
 /* Move the wheels to time t.  Returns 1 if a wheel left its pattern window (call
  * system_pattern_update), else 0. */

@@ -44,12 +44,10 @@ static void record_peaks(const coupled_system *s, const double *u, double t_s,
     }
 }
 
+/* The train of s (its wheels in contact, their pattern at t = 0) moved along the run. */
 static ttbi_status sweep(coupled_system *s, klu_solver *klu, double step_s, int max_iterations,
                          double *u, checks_results *out, ttbi_error *err)
 {
-    for (long k = 0; k < s->n_wheels; k++) s->wheels[k].in_contact = 1;
-    system_move_wheels(s, 0.0);
-    TRY(system_pattern_update(s, err)); /* the windows at the start again */
     TRY(klu_solver_analyze(klu, &s->P, err));
     long n = (long)ceil(s->t_end_s / step_s - 1e-9);
     for (long j = 0; j <= n; j++) {
@@ -66,7 +64,23 @@ static ttbi_status sweep(coupled_system *s, klu_solver *klu, double step_s, int 
     return TTBI_OK;
 }
 
-ttbi_status quasi_static_spans(coupled_system *s, const double *span_m, int n_spans,
+/* The scratch train at t = 0 and a KLU solver of its own: the run's system, solver and
+ * statistics stay the run's. */
+static ttbi_status sweep_scratch(const coupled_system *run, double step_s,
+                                 const case_solver *solver, double *u, checks_results *out,
+                                 ttbi_error *err)
+{
+    coupled_system s;
+    TRY(system_scratch_create(run, 0.0, &s, err));
+    klu_solver klu;
+    klu_solver_init(&klu, solver->rcond_min);
+    ttbi_status status = sweep(&s, &klu, step_s, solver->max_contact_iterations, u, out, err);
+    klu_solver_free(&klu);
+    system_scratch_free(&s);
+    return status;
+}
+
+ttbi_status quasi_static_spans(const coupled_system *s, const double *span_m, int n_spans,
                                double step_s, const case_solver *solver, checks_results *out,
                                ttbi_error *err)
 {
@@ -82,10 +96,7 @@ ttbi_status quasi_static_spans(coupled_system *s, const double *span_m, int n_sp
     }
     double *u = calloc((size_t)(s->n ? s->n : 1), sizeof *u);
     if (u == NULL) return error_nomem(err, "the quasi-static solution");
-    klu_solver klu; /* its own: the run's solver and its statistics stay the run's */
-    klu_solver_init(&klu, solver->rcond_min);
-    ttbi_status status = sweep(s, &klu, step_s, solver->max_contact_iterations, u, out, err);
-    klu_solver_free(&klu);
+    ttbi_status status = sweep_scratch(s, step_s, solver, u, out, err);
     free(u);
     out->time_static_s = clock_monotonic_s() - t0;
     if (status != TTBI_OK) out->n_spans = 0;

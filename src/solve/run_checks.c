@@ -91,7 +91,7 @@ static double static_step_s(const ttbi_case *c, const coupled_system *s)
     return step_m / s->speed_m_s;
 }
 
-ttbi_status sim_checks_finish(sim_checks *k, const ttbi_case *c, coupled_system *s,
+ttbi_status sim_checks_finish(sim_checks *k, const ttbi_case *c, const coupled_system *s,
                               ttbi_error *err)
 {
     if (k->finished) return TTBI_OK;

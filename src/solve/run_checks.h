@@ -24,8 +24,9 @@ void sim_checks_reset(sim_checks *k);
 /* One output step. */
 void sim_checks_sample(sim_checks *k, const coupled_system *s, const double *x, const double *a,
                        double t_s);
-/* After the last step: the quasi-static sweep on s (its state is scratch) and the checks. */
-ttbi_status sim_checks_finish(sim_checks *k, const ttbi_case *c, coupled_system *s,
+/* After the last step: the quasi-static sweep over the model of s (s is not changed) and the
+ * checks. */
+ttbi_status sim_checks_finish(sim_checks *k, const ttbi_case *c, const coupled_system *s,
                               ttbi_error *err);
 /* DIR/envelope.csv and DIR/wheel_envelope.csv (a finished run). */
 ttbi_status sim_checks_write(const sim_checks *k, const coupled_system *s, const char *dir,

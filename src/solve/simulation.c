@@ -227,10 +227,8 @@ ttbi_status ttbi_sim_advance(ttbi_sim *sim, double t_s, ttbi_error *err)
     if (sim == NULL) return null_sim("ttbi_sim_advance", err);
     error_clear(&sim->error);
     double t_start = clock_monotonic_s();
-    /* after the quasi-static sweep the system holds the sweep's pattern, not the run's */
-    int finished = sim->checks.finished;
     ttbi_status status = advance(sim, t_s, &sim->error);
-    if (!finished) sim_solver_stats(sim);
+    sim_solver_stats(sim);
     sim->stats.wall_time_s += clock_monotonic_s() - t_start;
     if (status == TTBI_OK && sim->k_done == sim->sys.n_steps)
         status = sim_checks_finish(&sim->checks, &sim->c, &sim->sys, &sim->error);
