@@ -2,9 +2,10 @@
  * quasi_static.c — the static response to the train at a sequence of positions (issue 12): for
  * each position system_fill with a0 = a1 = 0 gives K = K₀ + K_contact and F (gravity, moving
  * forces; the irregularity's fade-in factor set to 0), a KLU solver of its own (analysed at every
- * pattern change, refactored on the kept analysis) factors and solves, and the contact set is iterated as in the static equilibrium (src/MODEL.md
- * "Wheel–rail contact").  The peak of v over the girder nodes of each span and over the positions
- * is the static reference of the dynamic amplification.
+ * pattern change, refactored on the kept analysis) factors and solves, and the contact set is
+ * iterated as in the static equilibrium (contact_solve.c; src/MODEL.md "Wheel–rail contact").
+ * The peak of v over the girder nodes of each span and over the positions is the static
+ * reference of the dynamic amplification.
  */
 #include "solve/quasi_static.h"
 
@@ -14,18 +15,7 @@
 
 #include "base/clock.h"
 #include "base/error.h"
-
-/* Static solution u (size s->n) at the current wheel positions, the contact set iterated. */
-static ttbi_status static_solve(coupled_system *s, klu_solver *klu, int max_iterations, double *u,
-                                ttbi_error *err)
-{
-    for (int iter = 1;; iter++) {
-        system_fill(s, 0.0, 0.0, u);
-        TRY(klu_solver_factor(klu, &s->P, s->Ax, err));
-        TRY(klu_solver_solve(klu, s->n, u, err));
-        if (system_update_contacts(s, u) == 0 || iter >= max_iterations) return TTBI_OK;
-    }
-}
+#include "solve/contact_solve.h"
 
 static void record_peaks(const coupled_system *s, const double *u, double t_s,
                          checks_results *out)
@@ -48,6 +38,7 @@ static void record_peaks(const coupled_system *s, const double *u, double t_s,
 static ttbi_status sweep(coupled_system *s, klu_solver *klu, double step_s, int max_iterations,
                          double *u, checks_results *out, ttbi_error *err)
 {
+    ttbi_stats counts = {0}; /* the sweep's solves: not the run's statistics */
     TRY(klu_solver_analyze(klu, &s->P, err));
     long n = (long)ceil(s->t_end_s / step_s - 1e-9);
     for (long j = 0; j <= n; j++) {
@@ -57,7 +48,7 @@ static ttbi_status sweep(coupled_system *s, klu_solver *klu, double step_s, int 
             TRY(klu_solver_analyze(klu, &s->P, err));
         }
         s->irregularity_ramp = 0.0; /* the static train on the smooth track */
-        TRY(static_solve(s, klu, max_iterations, u, err));
+        TRY(contact_solve(s, klu, 0.0, 0.0, NULL, max_iterations, u, &counts, err));
         record_peaks(s, u, t, out);
         out->n_static_positions++;
     }

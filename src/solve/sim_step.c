@@ -11,6 +11,7 @@
 
 #include "base/clock.h"
 #include "base/error.h"
+#include "solve/contact_solve.h"
 #include "solve/sim_private.h"
 
 /* A displacement beyond this (m) means the solution has blown up. */
@@ -26,49 +27,14 @@ static ttbi_status analyse_pattern(ttbi_sim *sim, ttbi_error *err)
     return TTBI_OK;
 }
 
-/* One solve of K̂ x_new = F̂ with the current contact set (with_history = 0: F̂ = F, statics),
- * then the contact states from x_new; *changed: how many wheels changed state. */
-static ttbi_status solve_once(ttbi_sim *sim, double a0, double a1, int with_history, long *changed,
-                              ttbi_error *err)
-{
-    coupled_system *s = &sim->sys;
-    ttbi_stats *stats = &sim->stats;
-    const size_t n = (size_t)s->n;
-    double t0 = clock_monotonic_s();
-    if (with_history) memcpy(sim->x_new, sim->MuCw, n * sizeof *sim->x_new);
-    else memset(sim->x_new, 0, n * sizeof *sim->x_new);
-    system_fill_add(s, a0, a1, sim->x_new); /* F̂ = F + M u + C w */
-    double t1 = clock_monotonic_s();
-    stats->time_refill_s += t1 - t0;
-    TRY(klu_solver_factor(&sim->klu, &s->P, s->Ax, err));
-    double t2 = clock_monotonic_s();
-    stats->time_refactor_s += t2 - t1;
-    TRY(klu_solver_solve(&sim->klu, s->n, sim->x_new, err));
-    double t3 = clock_monotonic_s();
-    stats->time_solve_s += t3 - t2;
-    *changed = system_update_contacts(s, sim->x_new);
-    stats->time_contact_s += clock_monotonic_s() - t3;
-    return TTBI_OK;
-}
-
-/* Solve K̂ x_new = F̂ with the current contact set, re-solving while any wheel changes state (at
- * most max_contact_iterations solves); with_history = 0 for statics. */
-static ttbi_status solve_with_contacts(ttbi_sim *sim, double a0, double a1, int with_history,
+/* Solve K̂ x_new = F̂ with the contact set iterated (contact_solve.h); F̂ = F + history (the
+ * Newmark terms M u + C w; NULL for statics). */
+static ttbi_status solve_with_contacts(ttbi_sim *sim, double a0, double a1, const double *history,
                                        ttbi_error *err)
 {
-    ttbi_stats *stats = &sim->stats;
     TRY(analyse_pattern(sim, err));
-    for (int iter = 1;; iter++) {
-        long changed;
-        TRY(solve_once(sim, a0, a1, with_history, &changed, err));
-        if (changed == 0) return TTBI_OK;
-        if (iter >= sim->c.solver.max_contact_iterations) {
-            stats->n_contact_unsettled++;
-            return TTBI_OK;
-        }
-        stats->n_contact_resolves++;
-        if (iter == 1) stats->n_steps_resolved++;
-    }
+    return contact_solve(&sim->sys, &sim->klu, a0, a1, history,
+                         sim->c.solver.max_contact_iterations, sim->x_new, &sim->stats, err);
 }
 
 /* A singular factorisation: say when, and which DOF has the first zero pivot. */
@@ -101,7 +67,7 @@ static ttbi_status check_finite(ttbi_sim *sim, double t_s, ttbi_error *err)
 ttbi_status sim_static_equilibrium(ttbi_sim *sim, ttbi_error *err)
 {
     system_move_wheels(&sim->sys, 0.0);
-    TRY(singular_at(sim, 0.0, solve_with_contacts(sim, 0.0, 0.0, 0, err), err));
+    TRY(singular_at(sim, 0.0, solve_with_contacts(sim, 0.0, 0.0, NULL, err), err));
     TRY(check_finite(sim, 0.0, err));
     memcpy(sim->x, sim->x_new, (size_t)sim->sys.n * sizeof *sim->x);
     memset(sim->v, 0, (size_t)sim->sys.n * sizeof *sim->v);
@@ -127,7 +93,7 @@ ttbi_status sim_newmark_step(ttbi_sim *sim, double t1_s, ttbi_error *err)
     double t0 = clock_monotonic_s();
     newmark_history_product(nm, &s->P0, s->M0x, s->C0x, sim->x, sim->v, sim->a, sim->MuCw);
     sim->stats.time_refill_s += clock_monotonic_s() - t0;
-    TRY(singular_at(sim, t1_s, solve_with_contacts(sim, nm->a0, nm->a1, 1, err), err));
+    TRY(singular_at(sim, t1_s, solve_with_contacts(sim, nm->a0, nm->a1, sim->MuCw, err), err));
     TRY(check_finite(sim, t1_s, err));
     newmark_advance(nm, (long)s->n, sim->x_new, sim->x, sim->v, sim->a);
     sim_count_contact_losses(sim);
