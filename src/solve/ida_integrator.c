@@ -12,8 +12,8 @@
  * the integration; the model updates its state there and IDA is re-initialised at that instant
  * with a consistent y' (the BDF history never spans a kink of the force law).
  *
- * Initial and restart values: y = [x; v], y' = [v; a] with a from M a = F(t) − C v − K(t) x (a KLU
- * solve of the constant M, factored once per call).  This is exactly consistent, so IDACalcIC is
+ * Initial and restart values: y = [x; v], y' = [v; a] with a from M a = F(t) − C v − K(t) x (a
+ * solve with the constant M, factored once per call by the KLU wrapper of klu_solver.c).  This is exactly consistent, so IDACalcIC is
  * not needed (and M must be nonsingular: every DOF carries mass).
  *
  * Jacobian storage (2n × 2n CSC): columns 0..n−1 (∂/∂x_j) hold cj at row j, then K(:, j) at rows
@@ -53,6 +53,7 @@
 
 #include "base/clock.h"
 #include "base/error.h"
+#include "solve/klu_solver.h"
 
 _Static_assert(sizeof(sunindextype) == sizeof(SuiteSparse_long),
                "SUNDIALS' sunindextype must match KLU's SuiteSparse_long (klu_l_*)");
@@ -71,9 +72,7 @@ typedef struct {
     double *F_N;                /* F(t) from the model, size n */
     double *b_N;                /* right-hand side / acceleration of the M solve, size n */
     int *roots_found;           /* size n_roots */
-    klu_l_common klu;
-    klu_l_symbolic *M_symbolic;
-    klu_l_numeric *M_numeric;
+    klu_solver mass;            /* the factors of the constant M */
     SUNContext sun;
     N_Vector y, yp;             /* size 2n */
     SUNMatrix J;                /* 2n × 2n CSC */
@@ -131,30 +130,25 @@ static ttbi_status acceleration(ida_run *s, double t_s, const double *x, const d
     multiply_add(P0, s->m->C0x, v, s->b_N);
     multiply_add(P, Kx, x, s->b_N);
     for (idx_t i = 0; i < n; i++) s->b_N[i] = -s->b_N[i];
-    if (!klu_l_solve(s->M_symbolic, s->M_numeric, n, 1, s->b_N, &s->klu)) {
-        error_set(err, NULL, 0, 0, "ida: klu_solve with the mass matrix failed (status %ld) at "
-                  "t = %.9g s", (long)s->klu.status, t_s);
-        return TTBI_ERR_SOLVER;
-    }
-    return TTBI_OK;
+    if (klu_solver_solve(&s->mass, n, s->b_N, err) == TTBI_OK) return TTBI_OK;
+    error_set(err, NULL, 0, 0, "ida: klu_solve with the mass matrix failed (status %ld) at "
+              "t = %.9g s", (long)s->mass.common.status, t_s);
+    return TTBI_ERR_SOLVER;
 }
 
 /* KLU factors of the constant M on P0, kept for every acceleration solve. */
 static ttbi_status mass_factor(ida_run *s, ttbi_error *err)
 {
     const csc_pattern *P0 = s->m->P0;
-    klu_l_defaults(&s->klu);
-    s->klu.ordering = 0; /* AMD */
-    s->M_symbolic = klu_l_analyze(P0->n, P0->Ap, P0->Ai, &s->klu);
-    if (s->M_symbolic)
-        s->M_numeric = klu_l_factor(P0->Ap, P0->Ai, (double *)s->m->M0x, s->M_symbolic, &s->klu);
-    if (s->klu.status == KLU_OUT_OF_MEMORY) return error_nomem(err, "ida: the mass matrix's factors");
-    if (s->M_numeric == NULL || s->klu.status != KLU_OK) {
-        error_set(err, NULL, 0, 0, "ida: the mass matrix cannot be factored (KLU status %ld); "
-                  "IDA needs a nonsingular M (no massless DOFs)", (long)s->klu.status);
-        return TTBI_ERR_SOLVER;
-    }
-    return TTBI_OK;
+    klu_solver_init(&s->mass, 0.0);
+    s->mass.common.scale = 2; /* rows scaled by their largest entry (KLU's default): factored once,
+                               * unlike K̂, whose refactor skips the scaling to be fast */
+    ttbi_status status = klu_solver_analyze(&s->mass, P0, err);
+    if (status == TTBI_OK) status = klu_solver_factor(&s->mass, P0, (double *)s->m->M0x, err);
+    if (status != TTBI_ERR_SOLVER) return status;
+    error_set(err, NULL, 0, 0, "ida: the mass matrix cannot be factored (KLU status %ld); IDA "
+              "needs a nonsingular M (no massless DOFs)", (long)s->mass.common.status);
+    return TTBI_ERR_SOLVER;
 }
 
 /* ---- IDA callbacks ------------------------------------------------------------------------ */
@@ -489,8 +483,7 @@ static void run_free(ida_run *s)
     if (s->y) N_VDestroy(s->y);
     if (s->yp) N_VDestroy(s->yp);
     if (s->sun) SUNContext_Free(&s->sun);
-    if (s->M_numeric) klu_l_free_numeric(&s->M_numeric, &s->klu);
-    if (s->M_symbolic) klu_l_free_symbolic(&s->M_symbolic, &s->klu);
+    klu_solver_free(&s->mass);
     free(s->F_N);
     free(s->b_N);
     free(s->roots_found);
