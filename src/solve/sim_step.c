@@ -1,10 +1,9 @@
 /*
  * sim_step.c — one step of the coupled system (paper §3.4, Fig. 3; src/MODEL.md "Integration"):
- * the static equilibrium with the train standing at its start, and the Newmark-β step, each
- * refilling the values, refactoring with KLU on the kept analysis (analysed again only when the
- * system's pattern changes) and re-solving while any wheel changes its contact state
- * (src/MODEL.md "Wheel–rail contact"); a singular matrix or a diverged state is reported with the
- * DOF concerned.
+ * the static equilibrium with the train standing at its start, and the Newmark-β step, each a
+ * solve with the contact set iterated (contact_solve.c; src/MODEL.md "Wheel–rail contact") on
+ * the kept KLU analysis, analysed again only when the system's pattern changes; a singular matrix
+ * or a diverged state is reported with the DOF concerned.
  */
 #include <math.h>
 #include <string.h>
