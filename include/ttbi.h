@@ -38,6 +38,14 @@
  *     against another ttbi.h?)").  Structs marked "frozen" never change within a major version.
  *
  * Units: SI throughout (m, kg, s, N, Pa); names carry their unit (speed_m_s, dt_s).
+ *
+ * Locale: the numbers of every file the library reads or writes (cases, profiles, records,
+ * history.csv, summary.yaml, …) have a '.' decimal point whatever the host's locale
+ * (setlocale(LC_ALL, "de_DE.UTF-8") included).  The library switches the calling thread alone
+ * to the C numeric locale (uselocale) while it parses a number or runs a call that writes files,
+ * and restores it before returning; the process's locale and other threads are never touched.
+ * The observer and the progress callback of a ttbi_sim_run with a directory therefore run with
+ * the C numeric locale.
  */
 #ifndef TTBI_H
 #define TTBI_H

@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "assert_close.h"
 #include "cli_run.h"
@@ -74,8 +75,8 @@ static void case_on_profile(const char *profile, char *yaml, size_t size)
     snprintf(yaml + len, 600, "irregularity: {kind: file, file: '%s'}\n", profile);
 }
 
-/* That case's probe extremes into out; their number. */
-static size_t run_on_profile(const char *profile, ttbi_probe_result *out)
+/* That case's probe extremes into out (its files into dir, if not NULL); their number. */
+static size_t run_on_profile(const char *profile, const char *dir, ttbi_probe_result *out)
 {
     char yaml[8192];
     case_on_profile(profile, yaml, sizeof yaml);
@@ -86,7 +87,7 @@ static size_t run_on_profile(const char *profile, ttbi_probe_result *out)
                               &err) != TTBI_OK)
         fail_msg("%s:%ld:%ld: %s", err.file, err.line, err.column, err.message);
     if (ttbi_sim_create(c, &sim, &err) != TTBI_OK ||
-        ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err) != TTBI_OK)
+        ttbi_sim_run(sim, dir, NULL, 0, NULL, NULL, &err) != TTBI_OK)
         fail_msg("%s:%ld:%ld: %s", err.file, err.line, err.column, err.message);
     size_t n = ttbi_sim_probe_count(sim);
     assert_true(n >= 2 && n <= MAX_PROBES);
@@ -112,10 +113,10 @@ static void test_profile_case_runs_the_same(void **state)
     snprintf(profile, sizeof profile, "%s/profile.csv", scratch_dir());
     write_profile(profile);
     ttbi_probe_result in_c[MAX_PROBES], in_host[MAX_PROBES];
-    size_t n = run_on_profile(profile, in_c);
+    size_t n = run_on_profile(profile, NULL, in_c);
     assert_true(in_c[0].abs_max > 1e-3); /* the beam's ≈ 2.4 mm: the run is the real one */
     host_locale_enter();
-    size_t n_host = run_on_profile(profile, in_host);
+    size_t n_host = run_on_profile(profile, NULL, in_host);
     assert_string_equal(localeconv()->decimal_point, ","); /* the host's locale untouched */
     host_locale_leave();
     assert_int_equal(n_host, n);
@@ -125,6 +126,40 @@ static void test_profile_case_runs_the_same(void **state)
         expect_same_bits(in_c[i].abs_max, in_host[i].abs_max, "abs_max of probe", i);
         expect_same_bits(in_c[i].t_abs_max_s, in_host[i].t_abs_max_s, "t_abs_max_s of probe", i);
     }
+}
+
+/* The files a host in that locale gets from ttbi_sim_run: '.' decimals, byte for byte those of
+ * the C locale (the library switches the calling thread alone while it writes). */
+static void test_files_written_the_same(void **state)
+{
+    (void)state;
+    char profile[256], dir[2][256], path[512];
+    static char text_c[1 << 20], text_host[1 << 20];
+    snprintf(profile, sizeof profile, "%s/profile_files.csv", scratch_dir());
+    write_profile(profile);
+    ttbi_probe_result out[MAX_PROBES];
+    for (int k = 0; k < 2; k++) {
+        snprintf(dir[k], sizeof dir[k], "%s/files_%d", scratch_dir(), k);
+        assert_int_equal(mkdir(dir[k], 0755), 0);
+        if (k == 1) host_locale_enter();
+        run_on_profile(profile, dir[k], out);
+        if (k == 1) {
+            assert_string_equal(localeconv()->decimal_point, ","); /* the host's, restored */
+            host_locale_leave();
+        }
+    }
+    static const char *const names[] = {"history.csv", "irregularity.csv", "envelope.csv"};
+    for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir[0], names[i]);
+        assert_int_equal(cli_read_file(path, text_c, sizeof text_c), 0);
+        snprintf(path, sizeof path, "%s/%s", dir[1], names[i]);
+        assert_int_equal(cli_read_file(path, text_host, sizeof text_host), 0);
+        assert_non_null(strstr(text_c, "e-0"));
+        if (strcmp(text_c, text_host) != 0) fail_msg("%s differs in " HOST_LOCALE, names[i]);
+    }
+    snprintf(path, sizeof path, "%s/summary.yaml", dir[1]);
+    assert_int_equal(cli_read_file(path, text_host, sizeof text_host), 0);
+    assert_non_null(strstr(text_host, "dt_s: 0.001"));
 }
 
 /* A record with decimals: the loaded values are strtod's of the C locale, bit for bit. */
@@ -194,6 +229,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup(test_profile_case_runs_the_same, c_locale),
+        cmocka_unit_test_setup(test_files_written_the_same, c_locale),
         cmocka_unit_test_setup(test_record_loads_the_same, c_locale),
         cmocka_unit_test_setup(test_cli_ignores_the_environment_locale, c_locale),
     };

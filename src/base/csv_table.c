@@ -111,8 +111,7 @@ ttbi_status csv_table_open(csv_table *t, FILE *file, const char *path, ttbi_erro
     memset(t, 0, sizeof *t);
     t->file = file;
     t->path = path;
-    t->c_numeric = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
-    if (t->c_numeric == (locale_t)0) return error_nomem(err, "the C locale for numbers");
+    TRY(c_numeric_open(&t->c_numeric, err));
     char *line;
     if (!next_line(t, &line)) return end_of_file(t, err);
     return header_read(t, line, err);
@@ -149,10 +148,10 @@ ttbi_status csv_table_next_row(csv_table *t, int *got_row, ttbi_error *err)
                   count);
         return TTBI_ERR_INPUT;
     }
-    locale_t previous = uselocale(t->c_numeric);
+    locale_t previous = c_numeric_enter(&t->c_numeric);
     ttbi_status status = TTBI_OK;
     for (size_t i = 0; i < n && status == TTBI_OK; i++) status = field_number(t, i, err);
-    uselocale(previous);
+    c_numeric_leave(previous);
     TRY(status);
     *got_row = 1;
     return TTBI_OK;
@@ -168,6 +167,6 @@ void csv_table_close(csv_table *t)
     free(t->row);
     free(t->row_column);
     free(t->fields);
-    if (t->c_numeric != (locale_t)0) freelocale(t->c_numeric);
+    c_numeric_close(&t->c_numeric);
     memset(t, 0, sizeof *t);
 }

@@ -16,9 +16,9 @@
 #ifndef TTBI_CSV_TABLE_H
 #define TTBI_CSV_TABLE_H
 
-#include <locale.h>
 #include <stdio.h>
 
+#include "base/c_numeric.h"
 #include "ttbi.h"
 
 typedef struct {
@@ -37,7 +37,7 @@ typedef struct {
     long lines_read;
     int read_errno;
     char **fields;
-    locale_t c_numeric;
+    c_numeric c_numeric;
 } csv_table;
 
 /* Read the header of file (opened by the caller, who also closes it; path names it in errors):

@@ -8,9 +8,9 @@
 #ifndef TTBI_CASE_MESSAGES_H
 #define TTBI_CASE_MESSAGES_H
 
-#include <locale.h>
 #include <stddef.h>
 
+#include "base/c_numeric.h"
 #include "base/error.h"
 #include "case/case_schema.h"
 #include "case/yaml_tree.h"
@@ -28,7 +28,7 @@ struct loader {
     const char *text;   /* the file's text in memory (ttbi_case_load_buffer), NULL: read file */
     size_t text_length;
     ttbi_error *err;
-    locale_t c_numeric; /* for strtod */
+    c_numeric c_numeric; /* for strtod */
 };
 
 /* Report an input error at node: "path: what" (what without the path if path is ""). */

@@ -10,7 +10,6 @@
 #include "case/case_reader.h"
 
 #include <limits.h>
-#include <locale.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -22,8 +21,7 @@ ttbi_status expect_map(const loader *ld, int node, const char *path)
 
 ttbi_status loader_open(loader *ld, const map_spec *spec, const char *what)
 {
-    ld->c_numeric = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
-    if (ld->c_numeric == (locale_t)0) return error_nomem(ld->err, "the C locale for numbers");
+    TRY(c_numeric_open(&ld->c_numeric, ld->err));
     if (ld->text != NULL)
         TRY(yaml_tree_load_buffer(&ld->tree, ld->text, ld->text_length, ld->file, ld->err));
     else
@@ -39,7 +37,7 @@ ttbi_status loader_open(loader *ld, const map_spec *spec, const char *what)
 void loader_close(loader *ld)
 {
     yaml_tree_free(&ld->tree);
-    if (ld->c_numeric != (locale_t)0) freelocale(ld->c_numeric);
+    c_numeric_close(&ld->c_numeric);
 }
 
 /* A list of min_items to max_items items; its length in *n. */

@@ -76,9 +76,9 @@ int is_number_syntax(const char *s)
 
 double c_strtod(const loader *ld, const char *s)
 {
-    locale_t previous = uselocale(ld->c_numeric);
+    locale_t previous = c_numeric_enter(&ld->c_numeric);
     double v = strtod(s, NULL);
-    uselocale(previous);
+    c_numeric_leave(previous);
     return v;
 }
 

@@ -7,6 +7,7 @@
 
 #include "assemble/modes.h"
 #include "base/api_struct.h"
+#include "base/c_numeric.h"
 #include "base/error.h"
 #include "base/safe_file.h"
 
@@ -61,7 +62,10 @@ ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *freq_Hz, int
     if (n > 0) TRY(api_require(freq_Hz, "ttbi_bridge_modes", "freq_Hz", err));
     bridge_mesh mesh;
     TRY(bridge_mesh_build(&c->bridge, &mesh, err));
-    ttbi_status status = modes_of_mesh(&mesh, n, freq_Hz, vertical, n_out, dir, err);
+    c_numeric_scope numbers; /* the shapes file with '.' decimals in any host locale */
+    ttbi_status status = c_numeric_scope_enter(&numbers, err);
+    if (status == TTBI_OK) status = modes_of_mesh(&mesh, n, freq_Hz, vertical, n_out, dir, err);
+    c_numeric_scope_leave(&numbers);
     bridge_mesh_free(&mesh);
     return status;
 }

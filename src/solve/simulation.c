@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "base/api_struct.h"
+#include "base/c_numeric.h"
 #include "base/clock.h"
 #include "base/dir_lock.h"
 #include "base/error.h"
@@ -196,8 +197,12 @@ ttbi_status ttbi_sim_run(ttbi_sim *sim, const char *dir, const char *const *over
     dir_lock lock = {.fd = -1}; /* one writer per directory (base/dir_lock.h), for the whole run */
     ttbi_status status = dir ? dir_lock_take(&lock, dir, &sim->error) : TTBI_OK;
     if (status == TTBI_OK && dir) output_remove_previous(dir);
+    /* the files with '.' decimals in any host locale (base/c_numeric.h) */
+    c_numeric_scope numbers = {.previous = (locale_t)0};
+    if (status == TTBI_OK && dir) status = c_numeric_scope_enter(&numbers, &sim->error);
     if (status == TTBI_OK)
         status = run(sim, dir, overrides_used, n_overrides, progress, user, &sim->error);
+    c_numeric_scope_leave(&numbers);
     dir_lock_release(&lock);
     return keep_outcome(sim, status, err);
 }
