@@ -520,6 +520,49 @@ TTBI_API ttbi_status ttbi_calibrate(const ttbi_calibration_spec *spec,
 /* Release the arrays of a result and zero it (a zeroed result is harmless). */
 TTBI_API void ttbi_calibration_result_free(ttbi_calibration_result *r);
 
+/* ---- fatigue: rainflow counting, S–N curves, Miner damage ----------------------------------- */
+
+/* For any history (a stress in Pa for the damage below, e.g. a measured strain × E; the counting
+ * itself keeps the history's unit).  None of these functions allocates except ttbi_rainflow's
+ * one work array; all are thread-safe (no shared state). */
+
+/* One counted cycle: range = |peak − valley|, mean = (peak + valley)/2, count 1 (a full cycle)
+ * or 0.5 (a half cycle).  Frozen (never changes within a major version). */
+typedef struct {
+    double range, mean, count;
+} ttbi_cycle;
+
+/* Rainflow counting of the history x[0..n), ASTM E1049-85 §5.4.4 (the three-point method), on
+ * its turning points (peaks and valleys; repeated equal values count once).  The residue (the
+ * ranges left unclosed at the end) is counted as half cycles, as the standard's last step
+ * says.  residue_closed = 1 counts x as one period of a periodic history (x[n−1] is followed by
+ * x[0]): the period is started and ended at its largest |value|, so every cycle closes, all
+ * cycles are full and none is left over; the result does not depend on where the period was cut.
+ * Writes the first max_cycles cycles into cycles (NULL with max_cycles 0 only counts, so a host
+ * can size its array) and the number of cycles of the history into *n_cycles: at most n − 1
+ * (0 for n < 2) in either mode.
+ * Errors: TTBI_ERR_INPUT (x NULL with n > 0, n_cycles NULL, cycles NULL with max_cycles > 0, a
+ * NaN in x, more cycles than max_cycles when cycles is not NULL: the first max_cycles are
+ * written and *n_cycles says how many there are), TTBI_ERR_NOMEM (the work array of n + 1
+ * doubles). */
+TTBI_API ttbi_status ttbi_rainflow(const double *x, size_t n, int residue_closed,
+                                   ttbi_cycle *cycles, size_t max_cycles, size_t *n_cycles,
+                                   ttbi_error *err);
+
+/* The range–mean histogram (the rainflow matrix) of n cycles: counts[i·n_mean_bins + j]
+ * (n_range_bins × n_mean_bins values, overwritten) is the sum of the counts of the cycles with
+ * range in [i·range_width, (i+1)·range_width) and mean in [mean_origin + j·mean_width,
+ * mean_origin + (j+1)·mean_width).  n_mean_bins = 1 bins by range only (every mean in bin 0;
+ * mean_origin and mean_width are then not used).  The counts of the cycles off the grid are
+ * summed into *off_grid (may be NULL).
+ * Errors: TTBI_ERR_INPUT (cycles NULL with n > 0, counts NULL, range_width or (with more than
+ * one mean bin) mean_width not > 0 and finite, mean_origin not finite, no bins). */
+TTBI_API ttbi_status ttbi_rainflow_histogram(const ttbi_cycle *cycles, size_t n,
+                                             double range_width, double mean_origin,
+                                             double mean_width, size_t n_range_bins,
+                                             size_t n_mean_bins, double *counts,
+                                             double *off_grid, ttbi_error *err);
+
 #ifdef __cplusplus
 }
 #endif
