@@ -563,6 +563,47 @@ TTBI_API ttbi_status ttbi_rainflow_histogram(const ttbi_cycle *cycles, size_t n,
                                              size_t n_mean_bins, double *counts,
                                              double *off_grid, ttbi_error *err);
 
+/* An S–N curve of EN 1993-1-9 (§7.1, Fig. 7.1) for direct stress ranges: the detail category
+ * delta_sigma_C_Pa at N_C = TTBI_SN_N_C cycles, slope m1 down to the constant-amplitude fatigue
+ * limit Δσ_D = Δσ_C (N_C/N_D)^(1/m1) at N_D cycles, slope m2 down to the cut-off limit
+ * Δσ_L = Δσ_D (N_D/N_L)^(1/m2) at N_L cycles, no damage below (N_L = INFINITY: no cut-off).
+ * The partial factors gamma_Ff (on the stress range) and gamma_Mf (on the resistance) make the
+ * range γ_Ff Δσ count against the curve Δσ_C/γ_Mf:
+ *   N = N_C (Δσ_C / (γ_Mf γ_Ff Δσ))^m1   for γ_Ff Δσ >= Δσ_D/γ_Mf,
+ *   N = N_D (Δσ_D / (γ_Mf γ_Ff Δσ))^m2   for Δσ_L/γ_Mf <= γ_Ff Δσ < Δσ_D/γ_Mf,
+ *   N = INFINITY                          below.
+ * A host may fill one itself (a user curve: any Δσ_C > 0, m1, m2 > 0, 0 < N_D < N_L, γ >= 1).
+ * Frozen (never changes within a major version). */
+#define TTBI_SN_N_C 2e6
+typedef struct {
+    double delta_sigma_C_Pa;     /* the detail category, the range at N_C cycles */
+    double m1, m2;               /* the slopes above and below the knee at N_D */
+    double N_D, N_L;             /* cycles at the constant-amplitude limit and at the cut-off */
+    double gamma_Ff, gamma_Mf;   /* partial factors (EN 1993-1-9 §3), >= 1 */
+} ttbi_sn_curve;
+
+/* The EN 1993-1-9 curve of detail category detail_category_MPa (e.g. 71 for "71"; any positive
+ * value is accepted): m1 = 3, m2 = 5, N_D = 5·10⁶, N_L = 10⁸, so Δσ_D = (2/5)^(1/3) Δσ_C ≈
+ * 0.737 Δσ_C and Δσ_L = (5/100)^(1/5) Δσ_D ≈ 0.549 Δσ_D; into *out.
+ * Errors: TTBI_ERR_INPUT (out NULL, the category not > 0 and finite, a γ not >= 1 and finite). */
+TTBI_API ttbi_status ttbi_sn_curve_en1993(double detail_category_MPa, double gamma_Ff,
+                                          double gamma_Mf, ttbi_sn_curve *out, ttbi_error *err);
+
+/* The cycles to failure *N_out of the stress range range_Pa (>= 0) on curve c: INFINITY below
+ * the cut-off (and for a zero range).  Errors: TTBI_ERR_INPUT (c or N_out NULL, a curve that is
+ * not valid (see above), range_Pa negative or not finite). */
+TTBI_API ttbi_status ttbi_sn_cycles_to_failure(const ttbi_sn_curve *c, double range_Pa,
+                                               double *N_out, ttbi_error *err);
+
+/* The Palmgren–Miner damage *damage = Σ count_i / N(range_i) of n cycles (ranges in Pa, e.g. of
+ * ttbi_rainflow on a stress history) on curve c; the means are not used.  Summed with
+ * compensation, so the order of the cycles changes the result only by rounding.  Damage per
+ * year: the damage of one passage times the passages per year.
+ * Errors: TTBI_ERR_INPUT (c or damage NULL, cycles NULL with n > 0, a curve that is not valid,
+ * a range negative or not finite, a count negative or not finite). */
+TTBI_API ttbi_status ttbi_miner_damage(const ttbi_sn_curve *c, const ttbi_cycle *cycles,
+                                       size_t n, double *damage, ttbi_error *err);
+
 #ifdef __cplusplus
 }
 #endif
