@@ -542,7 +542,7 @@ typedef struct {
  * can size its array) and the number of cycles of the history into *n_cycles: at most n − 1
  * (0 for n < 2) in either mode.
  * Errors: TTBI_ERR_INPUT (x NULL with n > 0, n_cycles NULL, cycles NULL with max_cycles > 0, a
- * NaN in x, more cycles than max_cycles when cycles is not NULL: the first max_cycles are
+ * NaN or infinite value in x, more cycles than max_cycles when cycles is not NULL: the first max_cycles are
  * written and *n_cycles says how many there are), TTBI_ERR_NOMEM (the work array of n + 1
  * doubles). */
 TTBI_API ttbi_status ttbi_rainflow(const double *x, size_t n, int residue_closed,

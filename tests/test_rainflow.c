@@ -264,7 +264,11 @@ static void test_bad_input(void **state)
     ttbi_cycle c[3];
     double x[] = {0, 1, -1, NAN, 2};
     assert_int_equal(ttbi_rainflow(x, 5, 0, NULL, 0, &n_cycles, &err), TTBI_ERR_INPUT);
-    assert_non_null(strstr(err.message, "x[3] is NaN"));
+    assert_non_null(strstr(err.message, "x[3] is nan; expected a finite number"));
+    x[3] = -INFINITY;
+    assert_int_equal(ttbi_rainflow(x, 5, 1, NULL, 0, &n_cycles, &err), TTBI_ERR_INPUT);
+    assert_non_null(strstr(err.message, "x[3] is -inf"));
+    x[3] = NAN;
     assert_int_equal(ttbi_rainflow(x, 3, 0, c, 3, NULL, &err), TTBI_ERR_INPUT);
     assert_string_equal(err.message, "ttbi_rainflow: n_cycles is NULL");
     assert_int_equal(ttbi_rainflow(NULL, 3, 0, c, 3, &n_cycles, &err), TTBI_ERR_INPUT);

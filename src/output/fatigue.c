@@ -19,8 +19,9 @@ static ttbi_status input_error(ttbi_error *err, const char *fmt, const char *fn,
 static ttbi_status check_history(const double *x, size_t n, ttbi_error *err)
 {
     for (size_t i = 0; i < n; i++)
-        if (isnan(x[i])) {
-            error_set(err, NULL, 0, 0, "ttbi_rainflow: x[%zu] is NaN; expected a number", i);
+        if (!isfinite(x[i])) {
+            error_set(err, NULL, 0, 0, "ttbi_rainflow: x[%zu] is %g; expected a finite number",
+                      i, x[i]);
             return TTBI_ERR_INPUT;
         }
     return TTBI_OK;
