@@ -527,7 +527,7 @@ TTBI_API void ttbi_calibration_result_free(ttbi_calibration_result *r);
  * one work array; all are thread-safe (no shared state). */
 
 /* One counted cycle: range = |peak − valley|, mean = (peak + valley)/2, count 1 (a full cycle)
- * or 0.5 (a half cycle).  Frozen (never changes within a major version). */
+ * or 0.5 (a half cycle).  Frozen. */
 typedef struct {
     double range, mean, count;
 } ttbi_cycle;
@@ -573,7 +573,7 @@ TTBI_API ttbi_status ttbi_rainflow_histogram(const ttbi_cycle *cycles, size_t n,
  *   N = N_D (Δσ_D / (γ_Mf γ_Ff Δσ))^m2   for Δσ_L/γ_Mf <= γ_Ff Δσ < Δσ_D/γ_Mf,
  *   N = INFINITY                          below.
  * A host may fill one itself (a user curve: any Δσ_C > 0, m1, m2 > 0, 0 < N_D < N_L, γ >= 1).
- * Frozen (never changes within a major version). */
+ * Frozen. */
 #define TTBI_SN_N_C 2e6
 typedef struct {
     double delta_sigma_C_Pa;     /* the detail category, the range at N_C cycles */
