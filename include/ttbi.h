@@ -653,6 +653,90 @@ TTBI_API ttbi_status ttbi_calibrate(const ttbi_calibration_spec *spec,
  * ttbi_calibrate again (NULL and a zeroed result are harmless). */
 TTBI_API void ttbi_calibration_result_free(ttbi_calibration_result *r);
 
+/* ---- fatigue: rainflow counting, S–N curves, Miner damage ----------------------------------- */
+
+/* For any history (a stress in Pa for the damage below, e.g. a measured strain × E; the counting
+ * itself keeps the history's unit).  None of these functions allocates except ttbi_rainflow's
+ * one work array; all are thread-safe (no shared state). */
+
+/* One counted cycle: range = |peak − valley|, mean = (peak + valley)/2, count 1 (a full cycle)
+ * or 0.5 (a half cycle).  Frozen. */
+typedef struct {
+    double range, mean, count;
+} ttbi_cycle;
+
+/* Rainflow counting of the history x[0..n), ASTM E1049-85 §5.4.4 (the three-point method), on
+ * its turning points (peaks and valleys; repeated equal values count once).  The residue (the
+ * ranges left unclosed at the end) is counted as half cycles, as the standard's last step
+ * says.  residue_closed = 1 counts x as one period of a periodic history (x[n−1] is followed by
+ * x[0]): the period is started and ended at its largest |value|, so every cycle closes, all
+ * cycles are full and none is left over; the result does not depend on where the period was cut.
+ * Writes the first max_cycles cycles into cycles (NULL with max_cycles 0 only counts, so a host
+ * can size its array) and the number of cycles of the history into *n_cycles: at most n − 1
+ * (0 for n < 2) in either mode.
+ * Errors: TTBI_ERR_INPUT (x NULL with n > 0, n_cycles NULL, cycles NULL with max_cycles > 0, a
+ * NaN or infinite value in x, more cycles than max_cycles when cycles is not NULL: the first max_cycles are
+ * written and *n_cycles says how many there are), TTBI_ERR_NOMEM (the work array of n + 1
+ * doubles). */
+TTBI_API ttbi_status ttbi_rainflow(const double *x, size_t n, int residue_closed,
+                                   ttbi_cycle *cycles, size_t max_cycles, size_t *n_cycles,
+                                   ttbi_error *err);
+
+/* The range–mean histogram (the rainflow matrix) of n cycles: counts[i·n_mean_bins + j]
+ * (n_range_bins × n_mean_bins values, overwritten) is the sum of the counts of the cycles with
+ * range in [i·range_width, (i+1)·range_width) and mean in [mean_origin + j·mean_width,
+ * mean_origin + (j+1)·mean_width).  n_mean_bins = 1 bins by range only (every mean in bin 0;
+ * mean_origin and mean_width are then not used).  The counts of the cycles off the grid are
+ * summed into *off_grid (may be NULL).
+ * Errors: TTBI_ERR_INPUT (cycles NULL with n > 0, counts NULL, range_width or (with more than
+ * one mean bin) mean_width not > 0 and finite, mean_origin not finite, no bins). */
+TTBI_API ttbi_status ttbi_rainflow_histogram(const ttbi_cycle *cycles, size_t n,
+                                             double range_width, double mean_origin,
+                                             double mean_width, size_t n_range_bins,
+                                             size_t n_mean_bins, double *counts,
+                                             double *off_grid, ttbi_error *err);
+
+/* An S–N curve of EN 1993-1-9 (§7.1, Fig. 7.1) for direct stress ranges: the detail category
+ * delta_sigma_C_Pa at N_C = TTBI_SN_N_C cycles, slope m1 down to the constant-amplitude fatigue
+ * limit Δσ_D = Δσ_C (N_C/N_D)^(1/m1) at N_D cycles, slope m2 down to the cut-off limit
+ * Δσ_L = Δσ_D (N_D/N_L)^(1/m2) at N_L cycles, no damage below (N_L = INFINITY: no cut-off).
+ * The partial factors gamma_Ff (on the stress range) and gamma_Mf (on the resistance) make the
+ * range γ_Ff Δσ count against the curve Δσ_C/γ_Mf:
+ *   N = N_C (Δσ_C / (γ_Mf γ_Ff Δσ))^m1   for γ_Ff Δσ >= Δσ_D/γ_Mf,
+ *   N = N_D (Δσ_D / (γ_Mf γ_Ff Δσ))^m2   for Δσ_L/γ_Mf <= γ_Ff Δσ < Δσ_D/γ_Mf,
+ *   N = INFINITY                          below.
+ * A host may fill one itself (a user curve: any Δσ_C > 0, m1, m2 > 0, 0 < N_D < N_L, γ >= 1).
+ * Frozen. */
+#define TTBI_SN_N_C 2e6
+typedef struct {
+    double delta_sigma_C_Pa;     /* the detail category, the range at N_C cycles */
+    double m1, m2;               /* the slopes above and below the knee at N_D */
+    double N_D, N_L;             /* cycles at the constant-amplitude limit and at the cut-off */
+    double gamma_Ff, gamma_Mf;   /* partial factors (EN 1993-1-9 §3), >= 1 */
+} ttbi_sn_curve;
+
+/* The EN 1993-1-9 curve of detail category detail_category_MPa (e.g. 71 for "71"; any positive
+ * value is accepted): m1 = 3, m2 = 5, N_D = 5·10⁶, N_L = 10⁸, so Δσ_D = (2/5)^(1/3) Δσ_C ≈
+ * 0.737 Δσ_C and Δσ_L = (5/100)^(1/5) Δσ_D ≈ 0.549 Δσ_D; into *out.
+ * Errors: TTBI_ERR_INPUT (out NULL, the category not > 0 and finite, a γ not >= 1 and finite). */
+TTBI_API ttbi_status ttbi_sn_curve_en1993(double detail_category_MPa, double gamma_Ff,
+                                          double gamma_Mf, ttbi_sn_curve *out, ttbi_error *err);
+
+/* The cycles to failure *N_out of the stress range range_Pa (>= 0) on curve c: INFINITY below
+ * the cut-off (and for a zero range).  Errors: TTBI_ERR_INPUT (c or N_out NULL, a curve that is
+ * not valid (see above), range_Pa negative or not finite). */
+TTBI_API ttbi_status ttbi_sn_cycles_to_failure(const ttbi_sn_curve *c, double range_Pa,
+                                               double *N_out, ttbi_error *err);
+
+/* The Palmgren–Miner damage *damage = Σ count_i / N(range_i) of n cycles (ranges in Pa, e.g. of
+ * ttbi_rainflow on a stress history) on curve c; the means are not used.  Summed with
+ * compensation, so the order of the cycles changes the result only by rounding.  Damage per
+ * year: the damage of one passage times the passages per year.
+ * Errors: TTBI_ERR_INPUT (c or damage NULL, cycles NULL with n > 0, a curve that is not valid,
+ * a range negative or not finite, a count negative or not finite). */
+TTBI_API ttbi_status ttbi_miner_damage(const ttbi_sn_curve *c, const ttbi_cycle *cycles,
+                                       size_t n, double *damage, ttbi_error *err);
+
 #ifdef __cplusplus
 }
 #endif
