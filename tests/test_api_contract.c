@@ -471,6 +471,63 @@ static void null_lowpass_zero_phase(void)
     assert_int_equal(ttbi_lowpass_zero_phase(NULL, 0, 1, 10.0, 1e-3, &err), TTBI_OK);
 }
 
+static void null_rainflow(void)
+{
+    const double x[] = {0, 1, 0};
+    ttbi_cycle c[2];
+    size_t n = 99;
+    EXPECT_INPUT_ERROR(ttbi_rainflow(NULL, 3, 0, c, 2, &n, &err), "ttbi_rainflow: x is NULL");
+    EXPECT_INPUT_ERROR(ttbi_rainflow(x, 3, 0, NULL, 2, &n, &err),
+                       "ttbi_rainflow: cycles is NULL");
+    EXPECT_INPUT_ERROR(ttbi_rainflow(x, 3, 0, c, 2, NULL, &err),
+                       "ttbi_rainflow: n_cycles is NULL");
+    ttbi_error err;
+    assert_int_equal(ttbi_rainflow(NULL, 0, 0, NULL, 0, &n, &err), TTBI_OK); /* no history */
+    assert_int_equal(n, 0);
+}
+
+static void null_rainflow_histogram(void)
+{
+    const ttbi_cycle c = {1.0, 0.0, 1.0};
+    double counts[2];
+    EXPECT_INPUT_ERROR(ttbi_rainflow_histogram(NULL, 1, 1.0, 0.0, 0.0, 2, 1, counts, NULL, &err),
+                       "ttbi_rainflow_histogram: cycles is NULL");
+    EXPECT_INPUT_ERROR(ttbi_rainflow_histogram(&c, 1, 1.0, 0.0, 0.0, 2, 1, NULL, NULL, &err),
+                       "ttbi_rainflow_histogram: counts is NULL");
+}
+
+static void null_sn_curve_en1993(void)
+{
+    EXPECT_INPUT_ERROR(ttbi_sn_curve_en1993(71.0, 1.0, 1.0, NULL, &err),
+                       "ttbi_sn_curve_en1993: out is NULL");
+}
+
+static void null_sn_cycles_to_failure(void)
+{
+    ttbi_sn_curve c;
+    double N;
+    ttbi_error e;
+    check(ttbi_sn_curve_en1993(71.0, 1.0, 1.0, &c, &e), &e);
+    EXPECT_INPUT_ERROR(ttbi_sn_cycles_to_failure(NULL, 1e6, &N, &err),
+                       "ttbi_sn_cycles_to_failure: c is NULL");
+    EXPECT_INPUT_ERROR(ttbi_sn_cycles_to_failure(&c, 1e6, NULL, &err),
+                       "ttbi_sn_cycles_to_failure: N_out is NULL");
+}
+
+static void null_miner_damage(void)
+{
+    ttbi_sn_curve c;
+    double D;
+    ttbi_error e;
+    check(ttbi_sn_curve_en1993(71.0, 1.0, 1.0, &c, &e), &e);
+    EXPECT_INPUT_ERROR(ttbi_miner_damage(NULL, NULL, 0, &D, &err),
+                       "ttbi_miner_damage: c is NULL");
+    EXPECT_INPUT_ERROR(ttbi_miner_damage(&c, NULL, 1, &D, &err),
+                       "ttbi_miner_damage: cycles is NULL");
+    EXPECT_INPUT_ERROR(ttbi_miner_damage(&c, NULL, 0, NULL, &err),
+                       "ttbi_miner_damage: damage is NULL");
+}
+
 /* Every public function of ttbi.h and its NULL test. */
 static const struct {
     const char *name;
@@ -529,6 +586,11 @@ static const struct {
     {"ttbi_record_free", null_record_free},
     {"ttbi_calibrate", null_calibrate},
     {"ttbi_calibration_result_free", null_calibration_result_free},
+    {"ttbi_rainflow", null_rainflow},
+    {"ttbi_rainflow_histogram", null_rainflow_histogram},
+    {"ttbi_sn_curve_en1993", null_sn_curve_en1993},
+    {"ttbi_sn_cycles_to_failure", null_sn_cycles_to_failure},
+    {"ttbi_miner_damage", null_miner_damage},
 };
 enum { N_CONTRACT = sizeof contract / sizeof *contract };
 
