@@ -42,11 +42,15 @@ void api_struct_copy_in(void *local, size_t local_size, const void *in)
     memcpy(local, &local_size, sizeof local_size);
 }
 
-ttbi_status api_index_check(size_t i, size_t n, const char *function, const char *owner,
-                            const char *what, ttbi_error *err)
+ttbi_status api_item_check(const void *handle, size_t i, size_t n, const void *out, size_t min,
+                           size_t max, const char *function, const char *handle_name,
+                           const char *type, const char *what, ttbi_error *err)
 {
+    error_clear(err);
+    TRY(api_require(handle, function, handle_name, err));
+    TRY(api_struct_check(out, min, max, function, "out", type, err));
     if (i < n) return TTBI_OK;
-    error_set(err, NULL, 0, 0, "%s: i is %zu; %s has %zu %s", function, i, owner, n, what);
+    error_set(err, NULL, 0, 0, "%s: i is %zu; %s has %zu %s", function, i, handle_name, n, what);
     return TTBI_ERR_INPUT;
 }
 

@@ -46,9 +46,16 @@ void api_struct_copy_out(void *out, const void *local, size_t caller_size);
  * local_size bytes at local; local's size becomes local_size. */
 void api_struct_copy_in(void *local, size_t local_size, const void *in);
 
-/* TTBI_ERR_INPUT with "FUNCTION: i is I; sim has N WHAT" (WHAT in the plural, "probes") when
- * i >= n, else TTBI_OK. */
-ttbi_status api_index_check(size_t i, size_t n, const char *function, const char *owner,
-                            const char *what, ttbi_error *err);
+/* The checks an item getter begins with (item i of n of a handle, into a growable T at out), in
+ * this order: the handle (api_require), the struct (api_struct_check), the index ("FUNCTION: i
+ * is I; sim has N WHAT", WHAT in the plural: "probes").  err is cleared first.
+ *   TRY(API_ITEM_CHECK(ttbi_probe_result, sim, i, ttbi_sim_probe_count(sim), out,
+ *                      "ttbi_sim_probe_result", "probes", err));  */
+ttbi_status api_item_check(const void *handle, size_t i, size_t n, const void *out, size_t min,
+                           size_t max, const char *function, const char *handle_name,
+                           const char *type, const char *what, ttbi_error *err);
+#define API_ITEM_CHECK(T, handle, i, n, out, function, what, err)                                \
+    api_item_check((handle), (i), (n), (out), API_MIN_##T, sizeof(T), (function), #handle, #T, \
+                   (what), (err))
 
 #endif

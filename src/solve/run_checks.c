@@ -123,11 +123,8 @@ size_t ttbi_sim_check_count(const ttbi_sim *sim)
 ttbi_status ttbi_sim_check_result(const ttbi_sim *sim, size_t i, ttbi_check_result *out,
                                   ttbi_error *err)
 {
-    error_clear(err);
-    TRY(api_require(sim, "ttbi_sim_check_result", "sim", err));
-    TRY(API_STRUCT_CHECK(ttbi_check_result, out, "ttbi_sim_check_result", err));
-    TRY(api_index_check(i, ttbi_sim_check_count(sim), "ttbi_sim_check_result", "sim", "checks",
-                        err));
+    TRY(API_ITEM_CHECK(ttbi_check_result, sim, i, ttbi_sim_check_count(sim), out,
+                       "ttbi_sim_check_result", "checks", err));
     const check_result *c = &sim_checks_of(sim)->results.checks[i];
     ttbi_check_result r = {.size = sizeof r, .name = c->name, .unit = c->unit,
                            .source = c->source, .where = c->where, .value = c->value,
@@ -147,11 +144,8 @@ size_t ttbi_sim_span_count(const ttbi_sim *sim)
 ttbi_status ttbi_sim_span_result(const ttbi_sim *sim, size_t i, ttbi_span_result *out,
                                  ttbi_error *err)
 {
-    error_clear(err);
-    TRY(api_require(sim, "ttbi_sim_span_result", "sim", err));
-    TRY(API_STRUCT_CHECK(ttbi_span_result, out, "ttbi_sim_span_result", err));
-    TRY(api_index_check(i, ttbi_sim_span_count(sim), "ttbi_sim_span_result", "sim", "spans",
-                        err));
+    TRY(API_ITEM_CHECK(ttbi_span_result, sim, i, ttbi_sim_span_count(sim), out,
+                       "ttbi_sim_span_result", "spans", err));
     const span_daf *sp = &sim_checks_of(sim)->results.spans[i];
     ttbi_span_result r = {.size = sizeof r, .x_begin_m = sp->x_begin_m, .x_end_m = sp->x_end_m,
                           .dynamic_m = sp->dynamic_m, .x_dynamic_m = sp->x_dynamic_m,

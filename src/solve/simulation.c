@@ -319,11 +319,8 @@ ttbi_status ttbi_sim_probe_values(const ttbi_sim *sim, double *values, size_t n,
 ttbi_status ttbi_sim_probe_result(const ttbi_sim *sim, size_t i, ttbi_probe_result *out,
                                   ttbi_error *err)
 {
-    error_clear(err);
-    TRY(api_require(sim, "ttbi_sim_probe_result", "sim", err));
-    TRY(API_STRUCT_CHECK(ttbi_probe_result, out, "ttbi_sim_probe_result", err));
-    TRY(api_index_check(i, ttbi_sim_probe_count(sim), "ttbi_sim_probe_result", "sim", "probes",
-                        err));
+    TRY(API_ITEM_CHECK(ttbi_probe_result, sim, i, ttbi_sim_probe_count(sim), out,
+                       "ttbi_sim_probe_result", "probes", err));
     const probe *p = &sim->probes[i];
     ttbi_probe_result r = {.size = sizeof r, .name = p->spec->name, .unit = p->unit,
                            .max = p->max, .min = p->min, .abs_max = p->abs_max,
@@ -350,11 +347,8 @@ size_t ttbi_sim_reference_count(const ttbi_sim *sim)
 ttbi_status ttbi_sim_reference_result(const ttbi_sim *sim, size_t i, ttbi_reference_result *out,
                                       ttbi_error *err)
 {
-    error_clear(err);
-    TRY(api_require(sim, "ttbi_sim_reference_result", "sim", err));
-    TRY(API_STRUCT_CHECK(ttbi_reference_result, out, "ttbi_sim_reference_result", err));
-    TRY(api_index_check(i, ttbi_sim_reference_count(sim), "ttbi_sim_reference_result", "sim",
-                        "reference values", err));
+    TRY(API_ITEM_CHECK(ttbi_reference_result, sim, i, ttbi_sim_reference_count(sim), out,
+                       "ttbi_sim_reference_result", "reference values", err));
     const case_reference *r = &sim->c.references[i];
     const probe *p = &sim->probes[r->probe];
     ttbi_reference_result result = {
