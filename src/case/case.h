@@ -169,7 +169,7 @@ typedef struct {
     char source[CASE_SOURCE_MAX];
 } case_reference;
 
-/* Limits of the code checks (issue 12; cases/README.md "checks" cites each default).  A zero
+/* Limits of the code checks (cases/README.md "checks" cites each default).  A zero
  * limit means the default (CHECK_DEFAULT_*), so a case built in C gets them too. */
 typedef enum { DECK_BALLASTED = 0, DECK_DIRECT_FASTENING = 1 } case_deck_kind;
 #define CHECK_DEFAULT_DECK_BALLASTED_M_S2 3.5   /* EN 1990 A2.4.4.2.1(4)P, ballasted track */

@@ -430,7 +430,7 @@ static const field_spec outputs_fields[] = {
 };
 static const map_spec outputs_spec = SPEC(outputs_fields);
 
-/* checks (issue 12): the limits of the code checks; cases/README.md cites each default */
+/* checks: the limits of the code checks; cases/README.md cites each default */
 static const char *const deck_kinds[] = {"ballasted", "direct_fastening", NULL};
 static const range R_CHECK_M_S2 = NONNEG_WITHIN(0.0, 1e3);
 static const range R_CHECK_RATIO = NONNEG_WITHIN(0.0, 1.0);

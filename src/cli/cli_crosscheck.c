@@ -1,11 +1,11 @@
 /*
  * cli_crosscheck.c — `ttbi crosscheck CASE -o DIR`: the same case integrated by Newmark and by
- * SUNDIALS IDA (issue 5); per probe the peak of each, the difference of the peaks and the RMS
+ * SUNDIALS IDA (README "Verification"); per probe the peak of each, the difference of the peaks and the RMS
  * difference of the histories relative to the peak.  Exit 1 if a tolerance is exceeded.  Each
  * run writes its files (DIR/newmark, DIR/ida) as `ttbi run` does; the histories are compared as
  * the observer (ttbi_sim_set_observer) received them, in full precision, not read back.
  *
- * Accelerations are judged low-passed (issue 9): average-acceleration Newmark does not damp the
+ * Accelerations are judged low-passed: average-acceleration Newmark does not damp the
  * content near its Nyquist frequency, IDA's BDF does, so their raw peaks differ by the content
  * neither resolves (−15.6 % on the moving force over a beam).  Both histories are filtered at
  * f_c = 1 / (60 Δt), Δt the output step — 16.7 Hz at 1 ms, where Newmark's period error

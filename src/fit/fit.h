@@ -1,5 +1,5 @@
 /*
- * fit.h — the calibration layer (internal; issue 12): runs of a case at given values of the
+ * fit.h — the calibration layer (internal; README "Calibration"): runs of a case at given values of the
  * fitted keys, their probe histories, the residuals against a measured record or peaks, and the
  * bounds transform.  ttbi.h ("calibration") documents the method; calibrate.c drives GSL.
  */

@@ -1,5 +1,5 @@
 /*
- * estimate.c — the size of a run before anything is allocated (issue 9): DOFs, nonzeros, steps,
+ * estimate.c — the size of a run before anything is allocated (cases/README.md, "Plausibility bounds and size limits"): DOFs, nonzeros, steps,
  * peak memory and work (DOF-steps) estimated from the case alone, and the limits a run is refused
  * beyond (ttbi.h, "size estimate and limits").
  *

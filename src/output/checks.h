@@ -1,5 +1,5 @@
 /*
- * checks.h — the code checks of a run (internal; issue 12): each a value against a limit, with
+ * checks.h — the code checks of a run (internal; README "Code checks"): each a value against a limit, with
  * its margin, where and when, from the envelopes (envelope.h, ride.h) and the dynamic
  * amplification of each span; their summary.yaml section.
  */

@@ -1,5 +1,5 @@
 /*
- * envelope.h — envelopes of a run over the whole deck and train (internal; issue 12), kept by
+ * envelope.h — envelopes of a run over the whole deck and train (internal; README "Code checks"), kept by
  * streaming at every output step, no history kept: for every girder node the extremes of its
  * vertical displacement and the peak of its vertical acceleration, raw and low-passed (the
  * probes' filter, probes.h); for every wheel its extreme contact forces and any loss of contact

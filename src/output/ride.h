@@ -1,5 +1,5 @@
 /*
- * ride.h — the car bodies' ride over the bridge (internal; issue 12): the peak vertical
+ * ride.h — the car bodies' ride over the bridge (internal; README "Code checks"): the peak vertical
  * acceleration of every car body while its centre is on the bridge, and that acceleration kept
  * anti-aliased and decimated to at least 200 Hz (a few thousand values per car body, not the
  * history of the run), for Sperling's index at the end (sperling.h).

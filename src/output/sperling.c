@@ -1,5 +1,5 @@
 /*
- * sperling.c — Sperling's ride index of a record (issue 12): the single-harmonic index
+ * sperling.c — Sperling's ride index of a record (README "Code checks"): the single-harmonic index
  * W = 0.896 (A³ F(f) / f)^(1/10), A in cm/s², combined over the harmonics of the record as
  * Wz = (Σ W_j¹⁰)^(1/10) (GB 5599; Sperling's Wertungszahl).  The harmonics come from a direct
  * DFT over the weighted band 0.5–40 Hz only (a few hundred bins, once per record at the end of

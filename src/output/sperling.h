@@ -1,6 +1,6 @@
 /*
  * sperling.h — Sperling's ride index (Wertungszahl) of a vertical acceleration record
- * (internal; issue 12; cases/README.md "checks" gives the formula and its source).
+ * (internal; cases/README.md "checks" gives the formula and its source).
  */
 #ifndef TTBI_SPERLING_H
 #define TTBI_SPERLING_H

@@ -1,5 +1,5 @@
 /*
- * quasi_static.c — the static response to the train at a sequence of positions (issue 12): for
+ * quasi_static.c — the static response to the train at a sequence of positions (the dynamic amplification of README "Code checks"): for
  * each position system_fill with a0 = a1 = 0 gives K = K₀ + K_contact and F (gravity, moving
  * forces; the irregularity's fade-in factor set to 0), a KLU solver of its own (analysed at every
  * pattern change, refactored on the kept analysis) factors and solves, and the contact set is

@@ -1,5 +1,5 @@
 /*
- * quasi_static.h — the train moved quasi-statically along its run (internal; issue 12): a static
+ * quasi_static.h — the train moved quasi-statically along its run (internal; README "Code checks"): a static
  * solve K u = F per train position with the same assembled matrices (no inertia, no damping, no
  * irregularity), for the static peak displacement of each span.
  */

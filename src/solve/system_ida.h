@@ -1,7 +1,7 @@
 /*
  * system_ida.h — the coupled system as an ida_model (internal): K(t) and F(t) from the same
  * system_fill as Newmark, the wheel penetrations as root functions, the contact set and the
- * pattern windows as the discrete state (issue 5: one implementation of the model, two
+ * pattern windows as the discrete state (one implementation of the model, two
  * integrators).
  */
 #ifndef TTBI_SYSTEM_IDA_H
