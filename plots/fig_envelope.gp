@@ -1,7 +1,7 @@
-# fig_envelope.gp — envelopes of the deck along x (README "Code checks"): the largest and smallest vertical
-# displacement of every girder node, and the peak of its vertical acceleration, raw and
-# low-passed at the EN 1990 A2.4.4.2.1 cut-off (summary.yaml, deck_filter).
-# Needs envelope.csv columns x_m, disp_max_m, disp_min_m, acc_peak_m_s2, acc_lp_peak_m_s2.
+# fig_envelope.gp — envelopes of the deck along x (README "Code checks"): the largest and smallest
+# vertical displacement of every girder node, and the peak of its vertical acceleration, raw and
+# low-passed at the EN 1990 A2.4.4.2.1 cut-off (summary.yaml, deck_filter). Needs envelope.csv
+# columns x_m, disp_max_m, disp_min_m, acc_peak_m_s2, acc_lp_peak_m_s2.
 load plots."/common.gp"
 set output dir."/fig_envelope.png"
 set multiplot layout 2,1 title "Deck envelopes over the whole run (displacement positive downward)"

@@ -1,9 +1,9 @@
 /*
  * cli_crosscheck.c — `ttbi crosscheck CASE -o DIR`: the same case integrated by Newmark and by
- * SUNDIALS IDA (README "Verification"); per probe the peak of each, the difference of the peaks and the RMS
- * difference of the histories relative to the peak.  Exit 1 if a tolerance is exceeded.  Each
- * run writes its files (DIR/newmark, DIR/ida) as `ttbi run` does; the histories are compared as
- * the observer (ttbi_sim_set_observer) received them, in full precision, not read back.
+ * SUNDIALS IDA (README "Verification"); per probe the peak of each, the difference of the peaks and
+ * the RMS difference of the histories relative to the peak.  Exit 1 if a tolerance is exceeded.
+ * Each run writes its files (DIR/newmark, DIR/ida) as `ttbi run` does; the histories are compared
+ * as the observer (ttbi_sim_set_observer) received them, in full precision, not read back.
  *
  * Accelerations are judged low-passed: average-acceleration Newmark does not damp the
  * content near its Nyquist frequency, IDA's BDF does, so their raw peaks differ by the content

@@ -1,6 +1,6 @@
 /*
- * fit.h — the calibration layer (internal; README "Calibration"): runs of a case at given values of the
- * fitted keys, their probe histories, the residuals against a measured record or peaks, and the
+ * fit.h — the calibration layer (internal; README "Calibration"): runs of a case at given values of
+ * the fitted keys, their probe histories, the residuals against a measured record or peaks, and the
  * bounds transform.  ttbi.h ("calibration") documents the method; calibrate.c drives GSL.
  */
 #ifndef TTBI_FIT_H

@@ -1,7 +1,7 @@
 /*
- * estimate.c — the size of a run before anything is allocated (cases/README.md, "Plausibility bounds and size limits"): DOFs, nonzeros, steps,
- * peak memory and work (DOF-steps) estimated from the case alone, and the limits a run is refused
- * beyond (ttbi.h, "size estimate and limits").
+ * estimate.c — the size of a run before anything is allocated (cases/README.md, "Plausibility
+ * bounds and size limits"): DOFs, nonzeros, steps, peak memory and work (DOF-steps) estimated from
+ * the case alone, and the limits a run is refused beyond (ttbi.h, "size estimate and limits").
  *
  * The counts follow the meshes (bridge_mesh.c, track_mesh.c): girder nodes every
  * element_length_m plus a node at every break point, rail nodes every rail element plus one at

@@ -6,8 +6,9 @@
  * A wheel at speed v crosses λ_min in λ_min / v: the step should cut that period into at least
  * MIN_STEPS_PER_PERIOD steps.  The rail (or, without a track, the girder) should have at least
  * MIN_ELEMENTS_PER_WAVELENGTH elements per λ_min.  The second threshold is 2 and not the 4 first
- * proposed for the resolution warnings: the Yellow River convergence study (README.md) shows 2 cubic rail elements
- * per λ_min (0.5 m for 1 m) within 0.4 % of 4 on the deck acceleration and 1 element 2.2 % off.
+ * proposed for the resolution warnings: the Yellow River convergence study (README.md) shows 2
+ * cubic rail elements per λ_min (0.5 m for 1 m) within 0.4 % of 4 on the deck acceleration and 1
+ * element 2.2 % off.
  */
 #include "model/resolution.h"
 

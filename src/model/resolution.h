@@ -1,6 +1,7 @@
 /*
  * resolution.h — warnings about a case whose step or rail mesh under-resolves its irregularity
- * (internal; README "Commands", resolution warnings).  They do not stop a run: the report prints them, summary.yaml keeps them.
+ * (internal; README "Commands", resolution warnings).  They do not stop a run: the report prints
+ * them, summary.yaml keeps them.
  */
 #ifndef TTBI_RESOLUTION_H
 #define TTBI_RESOLUTION_H

@@ -1,5 +1,6 @@
 /*
- * checks.c — the code checks of a run (README "Code checks"; cases/README.md "checks" cites each limit):
+ * checks.c — the code checks of a run (README "Code checks"; cases/README.md "checks" cites each
+ * limit):
  *   deck acceleration: the peak over every girder node of |v̈| low-passed at max(30 Hz, 1.5 f1,
  *     f3) (EN 1990 A2.4.4.2.1(4)P) against 3.5 m/s² (ballasted) or 5 m/s² (direct fastening);
  *   wheel-load reduction ΔP/P = (P_static − P_min) / P_static over every wheel on the bridge,

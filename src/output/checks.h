@@ -1,6 +1,6 @@
 /*
- * checks.h — the code checks of a run (internal; README "Code checks"): each a value against a limit, with
- * its margin, where and when, from the envelopes (envelope.h, ride.h) and the dynamic
+ * checks.h — the code checks of a run (internal; README "Code checks"): each a value against a
+ * limit, with its margin, where and when, from the envelopes (envelope.h, ride.h) and the dynamic
  * amplification of each span; their summary.yaml section.
  */
 #ifndef TTBI_CHECKS_H

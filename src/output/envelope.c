@@ -1,6 +1,6 @@
 /*
- * envelope.c — the deck and wheel envelopes of a run (README "Code checks"), updated at every output step:
- * per girder node max/min v and the peaks of |v̈|, raw and through the probes' causal
+ * envelope.c — the deck and wheel envelopes of a run (README "Code checks"), updated at every
+ * output step: per girder node max/min v and the peaks of |v̈|, raw and through the probes' causal
  * second-order Butterworth low-pass (lowpass.c, lowpass_step) at the EN 1990 A2.4.4.2.1 cut-off;
  * per wheel on the bridge the extreme contact forces P_k (Eq. 3) and where and when the smallest
  * occurred, and the first loss of contact.

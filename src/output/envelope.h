@@ -1,7 +1,7 @@
 /*
- * envelope.h — envelopes of a run over the whole deck and train (internal; README "Code checks"), kept by
- * streaming at every output step, no history kept: for every girder node the extremes of its
- * vertical displacement and the peak of its vertical acceleration, raw and low-passed (the
+ * envelope.h — envelopes of a run over the whole deck and train (internal; README "Code checks"),
+ * kept by streaming at every output step, no history kept: for every girder node the extremes of
+ * its vertical displacement and the peak of its vertical acceleration, raw and low-passed (the
  * probes' filter, probes.h); for every wheel its extreme contact forces and any loss of contact
  * while it is on the bridge (0 ≤ x ≤ girder length).
  */

@@ -1,9 +1,9 @@
 /*
- * ride.c — car-body accelerations over the bridge (README "Code checks"): peaks of |v̈_c| (the car-body
- * centre, src/MODEL.md "Vehicle") while the centre is on the girder, and records for
- * Sperling's index: the acceleration through the probes' second-order Butterworth low-pass at
- * 40 Hz (probes.c) and kept every `decimation`-th output step (≥ 200 Hz), so that a car body
- * holds L / (v Δt_record) values.
+ * ride.c — car-body accelerations over the bridge (README "Code checks"): peaks of |v̈_c| (the
+ * car-body centre, src/MODEL.md "Vehicle") while the centre is on the girder, and records for
+ * Sperling's index: the acceleration through the probes' second-order Butterworth low-pass at 40 Hz
+ * (probes.c) and kept every `decimation`-th output step (≥ 200 Hz), so that a car body holds L / (v
+ * Δt_record) values.
  */
 #include "output/ride.h"
 

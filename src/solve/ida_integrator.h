@@ -1,8 +1,8 @@
 /*
- * ida_integrator.h — the second integrator (internal): SUNDIALS IDA (variable-order,
- * variable-step BDF) with its KLU linear solver on the same assembled equations as Newmark
- * (the cross-check of README "Verification").  The model is seen only through this interface, so the integrator knows nothing of
- * bridges or wagons:
+ * ida_integrator.h — the second integrator (internal): SUNDIALS IDA (variable-order, variable-step
+ * BDF) with its KLU linear solver on the same assembled equations as Newmark (the cross-check of
+ * README "Verification").  The model is seen only through this interface, so the integrator knows
+ * nothing of bridges or wagons:
  *
  *   F(t, y, y') = [ x' − v ;  M v' + C v + K(t) x − F(t) ] = 0,   y = [x; v],
  *   J = ∂F/∂y + cj ∂F/∂y' = [[cj I, −I], [K(t), C + cj M]].

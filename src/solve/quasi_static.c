@@ -1,11 +1,11 @@
 /*
- * quasi_static.c — the static response to the train at a sequence of positions (the dynamic amplification of README "Code checks"): for
- * each position system_fill with a0 = a1 = 0 gives K = K₀ + K_contact and F (gravity, moving
- * forces; the irregularity's fade-in factor set to 0), a KLU solver of its own (analysed at every
- * pattern change, refactored on the kept analysis) factors and solves, and the contact set is
- * iterated as in the static equilibrium (contact_solve.c; src/MODEL.md "Wheel–rail contact").
- * The peak of v over the girder nodes of each span and over the positions is the static
- * reference of the dynamic amplification.
+ * quasi_static.c — the static response to the train at a sequence of positions (the dynamic
+ * amplification of README "Code checks"): for each position system_fill with a0 = a1 = 0 gives K =
+ * K₀ + K_contact and F (gravity, moving forces; the irregularity's fade-in factor set to 0), a KLU
+ * solver of its own (analysed at every pattern change, refactored on the kept analysis) factors and
+ * solves, and the contact set is iterated as in the static equilibrium (contact_solve.c;
+ * src/MODEL.md "Wheel–rail contact"). The peak of v over the girder nodes of each span and over the
+ * positions is the static reference of the dynamic amplification.
  */
 #include "solve/quasi_static.h"
 

@@ -1,7 +1,7 @@
 /*
- * quasi_static.h — the train moved quasi-statically along its run (internal; README "Code checks"): a static
- * solve K u = F per train position with the same assembled matrices (no inertia, no damping, no
- * irregularity), for the static peak displacement of each span.
+ * quasi_static.h — the train moved quasi-statically along its run (internal; README "Code checks"):
+ * a static solve K u = F per train position with the same assembled matrices (no inertia, no
+ * damping, no irregularity), for the static peak displacement of each span.
  */
 #ifndef TTBI_QUASI_STATIC_H
 #define TTBI_QUASI_STATIC_H

@@ -1,8 +1,9 @@
 /*
- * run_checks.c — the code checks of a run put together (README "Code checks"): the deck filter of EN 1990 A2.4.4.2.1 from the bridge's
- * modes (assemble/modes.c), the envelopes (output/envelope.c, output/ride.c) fed at every output
- * step, and after the run the quasi-static sweep (solve/quasi_static.c) and the checks
- * (output/checks.c).  The public getters of ttbi.h for these results are here.
+ * run_checks.c — the code checks of a run put together (README "Code checks"): the deck filter of
+ * EN 1990 A2.4.4.2.1 from the bridge's modes (assemble/modes.c), the envelopes (output/envelope.c,
+ * output/ride.c) fed at every output step, and after the run the quasi-static sweep
+ * (solve/quasi_static.c) and the checks (output/checks.c).  The public getters of ttbi.h for these
+ * results are here.
  */
 #include "solve/run_checks.h"
 

@@ -1,6 +1,6 @@
 /*
- * run_checks.h — the envelopes, dynamic amplification and code checks of a simulation
- * (internal; README "Code checks"): created with the simulation, fed at every output step by the run loop,
+ * run_checks.h — the envelopes, dynamic amplification and code checks of a simulation (internal;
+ * README "Code checks"): created with the simulation, fed at every output step by the run loop,
  * finished after the last step (the quasi-static sweep, the checks), written with the run's files.
  */
 #ifndef TTBI_RUN_CHECKS_H
