@@ -1,9 +1,12 @@
 # ttbi — coupled train–track–bridge dynamics.  make deps | make | make test | make bench | make paper
 #        | make install [PREFIX=/usr/local] [DESTDIR=] | make uninstall
 #   make asan | make valgrind | make fuzz FUZZ_SECONDS=N  (issue 9: sanitizers and fuzzing)
-# Settings (override on the command line, e.g. make CC=clang)
+# Settings (override on the command line, e.g. make CC=clang).  CFLAGS and LDFLAGS of the command
+# line or the environment are added after the flags the build needs (ALL_CFLAGS), never instead.
 CC      ?= cc
 OPT     ?= -O2 -g
+CFLAGS  ?=
+LDFLAGS ?=
 WARN    := -Wall -Wextra -Wconversion -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wundef
 CSTD    := -std=c11 -D_XOPEN_SOURCE=700
 KLU_CFLAGS      ?= -I/usr/include/suitesparse
@@ -21,12 +24,15 @@ GSL_CFLAGS      ?= $(shell pkg-config --cflags gsl 2>/dev/null)
 GSL_LIBS        ?= $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
 PREFIX  ?= /usr/local
 DESTDIR ?=
-BINDIR  ?= $(PREFIX)/bin
 LIBDIR  ?= $(PREFIX)/lib
 INCLUDEDIR ?= $(PREFIX)/include
-DATADIR ?= $(PREFIX)/share/ttbi
+# The CLI finds its plot scripts and cases at run time in ../share/ttbi beside its bin/
+# (src/cli/cli_data_dir.c), so these two go together.
+BINDIR  := $(PREFIX)/bin
+DATADIR := $(PREFIX)/share/ttbi
 
-CFLAGS  += $(CSTD) $(OPT) $(WARN) -fPIC -Iinclude -Isrc $(KLU_CFLAGS) $(SUNDIALS_CFLAGS) $(YAML_CFLAGS) $(GSL_CFLAGS) -MMD -MP
+ALL_CFLAGS = $(CSTD) $(OPT) $(WARN) -fPIC -Iinclude -Isrc $(KLU_CFLAGS) $(SUNDIALS_CFLAGS) \
+  $(YAML_CFLAGS) $(GSL_CFLAGS) -MMD -MP $(CFLAGS)
 LIBS    := $(SUNDIALS_LIBS) $(KLU_LIBS) $(YAML_LIBS) $(FFTW_LIBS) $(LAPACK_LIBS) $(GSL_LIBS) -lpthread -lm
 
 BUILD   := build
@@ -70,43 +76,39 @@ deps:
 	DEBIAN_FRONTEND=noninteractive apt-get install -y build-essential pkg-config \
 	  libsuitesparse-dev libsundials-dev libyaml-dev libcmocka-dev gnuplot-nox \
 	  libfftw3-dev liblapack-dev liblapacke-dev libgsl-dev openmpi-bin libopenmpi-dev \
-	  valgrind clang libclang-rt-14-dev
+	  valgrind clang libclang-rt-14-dev locales
 	$(MAKE) all
 
 # Only the ttbi_* functions of ttbi.h (TTBI_API) are exported from libttbi.so.
-$(LIB_OBJ): CFLAGS += -fvisibility=hidden
-
-# build/ttbi finds the plot scripts and cases of this checkout (TTBI_PLOTS_DIR overrides at run
-# time); the installed CLI, built apart, those of DATADIR.
-$(CLI_OBJ): CFLAGS += -DTTBI_PLOTS_DIR='"$(CURDIR)/plots"' -DTTBI_CASES_DIR='"$(CURDIR)/cases"'
+$(LIB_OBJ): ALL_CFLAGS += -fvisibility=hidden
 
 # Open MPI for `ttbi sweep --mpi`: only the command line compiles against it and links it
-$(BUILD)/obj/cli/cli_sweep_mpi.o: CFLAGS += $(MPI_CFLAGS)
+$(BUILD)/obj/cli/cli_sweep_mpi.o: ALL_CFLAGS += $(MPI_CFLAGS)
 
 $(BUILD)/obj/%.o: src/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/obj/tests/%.o: tests/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -Itests -c $< -o $@
 
 $(BUILD)/libttbi.a: $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
 $(SO_FILE): $(LIB_OBJ)
-	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined -o $@ $^ $(LIBS)
+	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined $(LDFLAGS) -o $@ $^ $(LIBS)
 
 $(BUILD)/$(SONAME) $(BUILD)/libttbi.so: $(SO_FILE)
 	ln -sf $(notdir $<) $@
 
 $(BUILD)/ttbi: $(CLI_OBJ) $(BUILD)/libttbi.a
-	$(CC) -o $@ $(CLI_OBJ) $(BUILD)/libttbi.a $(LIBS) $(MPI_LIBS)
+	$(CC) $(LDFLAGS) -o $@ $(CLI_OBJ) $(BUILD)/libttbi.a $(LIBS) $(MPI_LIBS)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests -o $@ $< $(TEST_SUPPORT_OBJ) $(TEST_EXTRA_OBJ) $(BUILD)/libttbi.a \
+	$(CC) $(ALL_CFLAGS) -Itests $(LDFLAGS) -o $@ $< $(TEST_SUPPORT_OBJ) $(TEST_EXTRA_OBJ) $(BUILD)/libttbi.a \
 	  $(LIBS) $(CMOCKA_LIBS) $(TEST_LDFLAGS)
 
 # Allocation failures injected into the library's own code (the static library's objects).
@@ -118,10 +120,10 @@ FUZZ_TARGETS := case_load set_override profile_csv
 FUZZ_REPLAY_OBJ := $(FUZZ_TARGETS:%=$(BUILD)/obj/fuzz/fuzz_%.o) $(BUILD)/obj/fuzz/fuzz_input.o
 $(BUILD)/obj/fuzz/fuzz_%.o: tests/fuzz/fuzz_%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests/fuzz -DLLVMFuzzerTestOneInput=fuzz_$*_one -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -Itests/fuzz -DLLVMFuzzerTestOneInput=fuzz_$*_one -c $< -o $@
 $(BUILD)/obj/fuzz/fuzz_input.o: tests/fuzz/fuzz_input.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests/fuzz -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -Itests/fuzz -c $< -o $@
 $(BUILD)/tests/test_fuzz_regressions: $(FUZZ_REPLAY_OBJ)
 $(BUILD)/tests/test_fuzz_regressions: TEST_EXTRA_OBJ = $(FUZZ_REPLAY_OBJ)
 
@@ -130,7 +132,7 @@ $(BUILD)/tests/test_fuzz_regressions: TEST_EXTRA_OBJ = $(FUZZ_REPLAY_OBJ)
 # one into TEST_UNINSTALLED was removed by make uninstall.
 TEST_PREFIX      := $(CURDIR)/$(BUILD)/test-prefix
 TEST_UNINSTALLED := $(CURDIR)/$(BUILD)/test-uninstalled
-$(BUILD)/tests/test_install: CFLAGS += -DTEST_PREFIX='"$(TEST_PREFIX)"' \
+$(BUILD)/tests/test_install: ALL_CFLAGS += -DTEST_PREFIX='"$(TEST_PREFIX)"' \
   -DTEST_UNINSTALLED='"$(TEST_UNINSTALLED)"'
 
 test-prefix: all
@@ -147,10 +149,9 @@ check-layers: $(LIB_OBJ) $(CLI_OBJ)
 	@sh tests/check_layers.sh $(BUILD)/obj
 
 # Benchmarks (issue 4; tests/bench/README.md): build/bench/ttbi_bench prints the report and writes
-# build/bench/report.txt.  Octave, for the A\b comparison only, is installed when missing
-# (BENCH_OCTAVE=no skips that; the comparison is then reported as not run).
+# build/bench/report.txt.  Octave, for the A\b comparison only, is used when installed (it is not
+# part of make deps: `apt-get install octave`); without it the comparison is reported as not run.
 CHOLMOD_LIBS ?= -lcholmod
-BENCH_OCTAVE ?= yes
 BENCH_ARGS   ?=
 BENCH_STUDY  ?= yes
 BENCH_SRC := $(wildcard tests/bench/*.c)
@@ -158,24 +159,14 @@ BENCH_OBJ := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/obj/bench/%.o)
 
 $(BUILD)/obj/bench/%.o: tests/bench/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests -Itests/bench -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -Itests -Itests/bench -c $< -o $@
 
 $(BUILD)/bench/ttbi_bench: $(BENCH_OBJ) $(BUILD)/obj/tests/case_builders.o $(BUILD)/libttbi.a
 	@mkdir -p $(dir $@)
-	$(CC) -o $@ $(BENCH_OBJ) $(BUILD)/obj/tests/case_builders.o $(BUILD)/libttbi.a \
+	$(CC) $(LDFLAGS) -o $@ $(BENCH_OBJ) $(BUILD)/obj/tests/case_builders.o $(BUILD)/libttbi.a \
 	  $(CHOLMOD_LIBS) $(LIBS)
 
 bench: all $(BUILD)/bench/ttbi_bench
-	@if [ "$(BENCH_OCTAVE)" = yes ] && ! command -v octave-cli >/dev/null 2>&1 && \
-	    ! command -v octave >/dev/null 2>&1; then \
-	  echo "bench: installing Octave for the A\\b comparison (BENCH_OCTAVE=no skips it)"; \
-	  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends octave \
-	    >$(BUILD)/bench/octave-install.log 2>&1 || \
-	  { apt-get update >>$(BUILD)/bench/octave-install.log 2>&1 && \
-	    DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends octave \
-	    >>$(BUILD)/bench/octave-install.log 2>&1; } || \
-	  echo "bench: Octave could not be installed (see $(BUILD)/bench/octave-install.log)"; \
-	fi
 	./$(BUILD)/bench/ttbi_bench -o $(BUILD)/bench/report.txt $(BENCH_ARGS)
 	@if [ "$(BENCH_STUDY)" != no ]; then sh tests/bench/study_bench.sh $(BUILD)/bench/report.txt \
 	  $(if $(findstring --quick,$(BENCH_ARGS)),quick,); fi
@@ -183,25 +174,14 @@ bench: all $(BUILD)/bench/ttbi_bench
 -include $(BENCH_OBJ:.o=.d)
 
 # ---- install ----------------------------------------------------------------------------------
-# The installed CLI: the same objects compiled with DATADIR's plots/ and cases/; rebuilt when the
-# directories change (the recorded prefix).
-INSTALL_CLI_OBJ := $(CLI_SRC:src/%.c=$(BUILD)/install/obj/%.o)
-
+# The installed CLI is build/ttbi itself (it finds DATADIR at run time); the pkg-config file is
+# rebuilt when the directories change (the recorded ones).
 FORCE:
 
 $(BUILD)/install/dirs: FORCE
 	@mkdir -p $(dir $@)
-	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' >$@
-
-$(BUILD)/install/obj/%.o: src/%.c $(BUILD)/install/dirs
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -DTTBI_PLOTS_DIR='"$(DATADIR)/plots"' -DTTBI_CASES_DIR='"$(DATADIR)/cases"' \
-	  -c $< -o $@
-
-$(BUILD)/install/obj/cli/cli_sweep_mpi.o: CFLAGS += $(MPI_CFLAGS)
-
-$(BUILD)/install/ttbi: $(INSTALL_CLI_OBJ) $(BUILD)/libttbi.a
-	$(CC) -o $@ $(INSTALL_CLI_OBJ) $(BUILD)/libttbi.a $(LIBS) $(MPI_LIBS)
+	@echo '$(PREFIX) $(LIBDIR) $(INCLUDEDIR)' | cmp -s - $@ || \
+	  echo '$(PREFIX) $(LIBDIR) $(INCLUDEDIR)' >$@
 
 $(BUILD)/install/ttbi.pc: src/ttbi.pc.in $(BUILD)/install/dirs
 	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|' \
@@ -209,10 +189,10 @@ $(BUILD)/install/ttbi.pc: src/ttbi.pc.in $(BUILD)/install/dirs
 
 EXAMPLE_FILES := $(wildcard tests/embed/*.c tests/embed/*.cpp tests/embed/README.md)
 
-install: all $(BUILD)/install/ttbi $(BUILD)/install/ttbi.pc
+install: all $(BUILD)/install/ttbi.pc
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig \
 	  $(DESTDIR)$(DATADIR)/plots $(DESTDIR)$(DATADIR)/cases $(DESTDIR)$(DATADIR)/examples
-	install -m 755 $(BUILD)/install/ttbi $(DESTDIR)$(BINDIR)/ttbi
+	install -m 755 $(BUILD)/ttbi $(DESTDIR)$(BINDIR)/ttbi
 	install -m 644 include/ttbi.h $(DESTDIR)$(INCLUDEDIR)/ttbi.h
 	install -m 644 $(BUILD)/libttbi.a $(DESTDIR)$(LIBDIR)/libttbi.a
 	install -m 755 $(SO_FILE) $(DESTDIR)$(LIBDIR)/$(notdir $(SO_FILE))
@@ -283,7 +263,7 @@ $(FUZZ_BUILD)/obj/fuzz/%.o: tests/fuzz/%.c
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -c $< -o $@
 $(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/obj/fuzz/fuzz_%.o $(FUZZ_BUILD)/obj/fuzz/fuzz_input.o $(FUZZ_LIB_OBJ)
-	$(FUZZ_CC) -fsanitize=fuzzer,address,undefined -o $@ $^ $(LIBS)
+	$(FUZZ_CC) -fsanitize=fuzzer,address,undefined $(LDFLAGS) -o $@ $^ $(LIBS)
 fuzz-run-%: $(FUZZ_BUILD)/fuzz_%
 	@mkdir -p $(FUZZ_BUILD)/corpus/$* $(FUZZ_BUILD)/artifacts/$*
 	@echo "== fuzz $* for $(FUZZ_SECONDS) s"
@@ -298,5 +278,5 @@ fuzz:
 	@status=0; for t in $(FUZZ_TARGETS); do \
 	  $(MAKE) --no-print-directory fuzz-run-$$t || status=1; done; exit $$status
 
--include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(INSTALL_CLI_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) \
+-include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) \
   $(TEST_BIN:=.d)

@@ -15,6 +15,7 @@
 
 #include "assert_close.h"
 #include "run_dir.h"
+#include "scratch_dir.h"
 #include "ttbi.h"
 
 static const char *const case_path = "cases/small-system.yaml";
@@ -170,7 +171,8 @@ static void test_case_from_memory_reports_its_name_and_line(void **state)
 static void test_observer_sees_the_history_rows(void **state)
 {
     (void)state;
-    const char *dir = "build/tests/embed_api_run";
+    char dir[128];
+    snprintf(dir, sizeof dir, "%s/embed_api_run", scratch_dir());
     mkdir(dir, 0777);
     ttbi_case *c = load(NULL, 0);
     series s = {0};
@@ -427,13 +429,16 @@ static void test_two_threads_match_one_after_the_other(void **state)
 static void test_the_library_prints_nothing(void **state)
 {
     (void)state;
-    const char *dir = "build/tests/embed_api_quiet";
+    char dir[128], out_path[128], err_path[128];
+    snprintf(dir, sizeof dir, "%s/embed_api_quiet", scratch_dir());
+    snprintf(out_path, sizeof out_path, "%s/embed_api_stdout.txt", scratch_dir());
+    snprintf(err_path, sizeof err_path, "%s/embed_api_stderr.txt", scratch_dir());
     mkdir(dir, 0777);
     fflush(stdout);
     fflush(stderr);
     int saved_out = dup(1), saved_err = dup(2);
-    int out = open("build/tests/embed_api_stdout.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    int err_fd = open("build/tests/embed_api_stderr.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int out = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int err_fd = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     assert_true(saved_out >= 0 && saved_err >= 0 && out >= 0 && err_fd >= 0);
     dup2(out, 1);
     dup2(err_fd, 2);
@@ -465,8 +470,8 @@ static void test_the_library_prints_nothing(void **state)
     assert_int_equal(st_neg, TTBI_ERR_INPUT);
     assert_int_equal(n_modes, 3);
     struct stat so, se;
-    assert_int_equal(stat("build/tests/embed_api_stdout.txt", &so), 0);
-    assert_int_equal(stat("build/tests/embed_api_stderr.txt", &se), 0);
+    assert_int_equal(stat(out_path, &so), 0);
+    assert_int_equal(stat(err_path, &se), 0);
     assert_int_equal(so.st_size, 0);
     assert_int_equal(se.st_size, 0);
     char path[256];
@@ -490,5 +495,5 @@ int main(void)
         cmocka_unit_test(test_two_threads_match_one_after_the_other),
         cmocka_unit_test(test_the_library_prints_nothing),
     };
-    return cmocka_run_group_tests_name("embed_api", tests, NULL, NULL);
+    return cmocka_run_group_tests_name("embed_api", tests, scratch_dir_create, scratch_dir_remove);
 }

@@ -21,7 +21,7 @@
 #endif
 
 /* The build commands see only the installed tree: no include path of the checkout. */
-#define ISOLATED "env -u CPATH -u C_INCLUDE_PATH -u LIBRARY_PATH -u TTBI_PLOTS_DIR " \
+#define ISOLATED "env -u CPATH -u C_INCLUDE_PATH -u LIBRARY_PATH -u TTBI_PLOTS_DIR -u TTBI_CASES_DIR " \
                  "PKG_CONFIG_PATH=" TEST_PREFIX "/lib/pkgconfig "
 
 static const char *const scratch = "build/tests/install_scratch";

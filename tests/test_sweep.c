@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "assert_close.h"
+#include "cli_run.h"
 #include "scratch_dir.h"
 
 /* DIR/name holding a study of the small PSD case: stiffness 1.0 and 0.8, seeds 1–3, the train
@@ -52,7 +53,8 @@ static int shell(const char *cmd, char *out, size_t n)
 static int sweep(const char *study, const char *out_name, const char *extra, char *out, size_t n)
 {
     char cmd[1024];
-    snprintf(cmd, sizeof cmd, "./build/ttbi sweep '%s' -o '%s/%s' %s", study, scratch_dir(), out_name, extra);
+    snprintf(cmd, sizeof cmd, "%s sweep '%s' -o '%s/%s' %s", cli_binary(), study, scratch_dir(),
+             out_name, extra);
     return shell(cmd, out, n);
 }
 
@@ -127,8 +129,8 @@ static void test_workers_and_mpi_give_identical_tables(void **state)
     assert_true(same_file("j1/sweep_stats.csv", "j2/sweep_stats.csv"));
     char cmd[1024];
     snprintf(cmd, sizeof cmd, "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-             "OMPI_MCA_btl=self,vader mpirun --oversubscribe -np 2 ./build/ttbi sweep '%s' -o "
-             "'%s/mpi' --mpi", study, scratch_dir());
+             "OMPI_MCA_btl=self,vader mpirun --oversubscribe -np 2 %s sweep '%s' -o "
+             "'%s/mpi' --mpi", cli_binary(), study, scratch_dir());
     int rc = shell(cmd, out, sizeof out);
     if (rc != 0) fail_msg("mpirun exit %d:\n%s", rc, out);
     assert_true(same_file("j1/sweep.csv", "mpi/sweep.csv"));
@@ -208,7 +210,7 @@ static void test_study_figures(void **state)
 {
     (void)state;
     char cmd[600], out[4096];
-    snprintf(cmd, sizeof cmd, "./build/ttbi plot '%s/j1'", scratch_dir());
+    snprintf(cmd, sizeof cmd, "%s plot '%s/j1'", cli_binary(), scratch_dir());
     assert_int_equal(shell(cmd, out, sizeof out), 0);
     assert_true(is_png("j1/fig_study_peaks.png"));
     assert_true(is_png("j1/fig_study_histories.png"));
@@ -267,7 +269,9 @@ static void test_interrupted_study_resumes(void **state)
     if (pid == 0) {
         freopen("/dev/null", "w", stdout);
         freopen("/dev/null", "w", stderr);
-        execl("./build/ttbi", "ttbi", "sweep", study, "-o", target, "-j", "1", (char *)NULL);
+        char cmd[1024];
+        snprintf(cmd, sizeof cmd, "exec %s sweep '%s' -o '%s' -j 1", cli_binary(), study, target);
+        execl("/bin/sh", "sh", "-c", cmd, (char *)NULL);
         _exit(127);
     }
     assert_true(pid > 0);

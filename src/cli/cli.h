@@ -73,6 +73,12 @@ void cli_signals_install(void);
 int cli_signal_received(void);
 int cli_signal_exit_code(void);
 
+/* The directory NAME ("plots", "cases") of the program's data: the environment variable env_name
+ * if set, else the one beside the executable (installed: ../share/ttbi/NAME; a checkout's
+ * build/ttbi: ../NAME), else NAME itself (cli_data_dir.c).  The result is env's value, buf
+ * (filled), or name. */
+const char *cli_data_dir(const char *name, const char *env_name, char *buf, size_t size);
+
 /* Exit code for a library status. */
 int cli_exit_code(ttbi_status st);
 void cli_print_error(const ttbi_error *err);

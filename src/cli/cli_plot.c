@@ -18,10 +18,6 @@
 
 extern char **environ;
 
-#ifndef TTBI_PLOTS_DIR
-#define TTBI_PLOTS_DIR "plots"
-#endif
-
 typedef struct {
     const char *script, *file;
     const char *columns[5];
@@ -59,17 +55,18 @@ static int has_columns(const char *dir, const plot_spec *p)
     return ok;
 }
 
-static const char *plots_dir(void)
+/* The plot scripts' directory into buf (cli_data_dir.c). */
+static const char *plots_dir(char *buf, size_t size)
 {
-    const char *env = getenv("TTBI_PLOTS_DIR");
-    return env && *env ? env : TTBI_PLOTS_DIR;
+    return cli_data_dir("plots", "TTBI_PLOTS_DIR", buf, size);
 }
 
 int cli_gnuplot(const char *dir, const char *script, const char *extra_vars)
 {
-    char vars[8192], path[1200];
-    snprintf(vars, sizeof vars, "dir='%s'; plots='%s'; %s", dir, plots_dir(), extra_vars);
-    snprintf(path, sizeof path, "%s/%s.gp", plots_dir(), script);
+    char vars[8192], path[1200], plots_buf[1024];
+    const char *plots_path = plots_dir(plots_buf, sizeof plots_buf);
+    snprintf(vars, sizeof vars, "dir='%s'; plots='%s'; %s", dir, plots_path, extra_vars);
+    snprintf(path, sizeof path, "%s/%s.gp", plots_path, script);
     const char *gnuplot = getenv("TTBI_GNUPLOT") ? getenv("TTBI_GNUPLOT") : "gnuplot";
     char *argv[] = {(char *)gnuplot, "-e", vars, path, NULL};
     pid_t pid;
@@ -143,7 +140,9 @@ int cli_plot(const char *dir, const char *measured)
             printf("wrote %s/%s.png\n", dir, plots[i].script);
             drawn++;
         } else {
-            fprintf(stderr, "ttbi: gnuplot failed on %s/%s.gp\n", plots_dir(), plots[i].script);
+            char buf[1024];
+            fprintf(stderr, "ttbi: gnuplot failed on %s/%s.gp\n", plots_dir(buf, sizeof buf),
+                    plots[i].script);
             failed++;
         }
     }

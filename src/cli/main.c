@@ -5,7 +5,7 @@
  * --set overrides) and checks its size against the limits (--max-memory, --max-dof-steps) before
  * touching any output directory, and maps library statuses to exit codes (cli.h).  A case (or
  * study) named without a directory that is not in the working directory is looked for among the
- * shipped ones (TTBI_CASES_DIR: the checkout's cases/, or the installed ones).
+ * shipped ones (cli_data_dir.c: TTBI_CASES_DIR, else the checkout's cases/ or the installed ones).
  */
 #include <errno.h>
 #include <math.h>
@@ -17,15 +17,11 @@
 
 #include "cli/cli.h"
 
-#ifndef TTBI_CASES_DIR
-#define TTBI_CASES_DIR "cases"
-#endif
-
 enum { MAX_SETS = 64 };
 
 typedef struct {
     const char *command, *case_path, *out_dir;
-    char shipped_case[1024]; /* TTBI_CASES_DIR/NAME when the case is a shipped one */
+    char shipped_case[1024]; /* CASES_DIR/NAME when the case is a shipped one */
     const char *sets[MAX_SETS];
     size_t n_sets;
     long n_modes;
@@ -38,6 +34,7 @@ typedef struct {
 
 static void usage(FILE *f)
 {
+    char cases[1024];
     fprintf(f,
             "usage: ttbi run CASE.yaml -o DIR [--force] [--set key.path=value]...\n"
             "       ttbi check CASE.yaml [--set key.path=value]...\n"
@@ -85,15 +82,17 @@ static void usage(FILE *f)
             "exit status: 0 success, 1 the run failed, 2 bad input or usage,\n"
             "             130 / 143 interrupted by SIGINT / SIGTERM (partial results kept)\n"
             "case format: cases/README.md; a CASE.yaml named without a directory and not in\n"
-            "the working directory is taken from the shipped cases in " TTBI_CASES_DIR "\n");
+            "the working directory is taken from the shipped cases in %s\n",
+            cli_data_dir("cases", "TTBI_CASES_DIR", cases, sizeof cases));
 }
 
 /* A bare file name that is not here but is one of the shipped cases stands for that case. */
 static void find_shipped_case(cli_args *a)
 {
     if (strchr(a->case_path, '/') != NULL || access(a->case_path, F_OK) == 0) return;
-    int n = snprintf(a->shipped_case, sizeof a->shipped_case, "%s/%s", TTBI_CASES_DIR,
-                     a->case_path);
+    char cases[1024];
+    int n = snprintf(a->shipped_case, sizeof a->shipped_case, "%s/%s",
+                     cli_data_dir("cases", "TTBI_CASES_DIR", cases, sizeof cases), a->case_path);
     if (n < (int)sizeof a->shipped_case && access(a->shipped_case, F_OK) == 0)
         a->case_path = a->shipped_case;
 }

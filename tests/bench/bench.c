@@ -550,7 +550,7 @@ static void run_octave(const char *script, const char *mm_dir, int n_matrices, o
     int cli = find_program("octave-cli", prog, sizeof prog);
     if (!cli && !find_program("octave", prog, sizeof prog)) {
         format_into(o->why_not, sizeof o->why_not, "Octave is not installed (apt-get install -y "
-                 "octave; make bench tries it)");
+                 "octave to include it)");
         return;
     }
     if (access(script, R_OK) != 0) {
