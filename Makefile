@@ -1,4 +1,5 @@
-# ttbi — coupled train–track–bridge dynamics.  make deps | make | make test | make bench | make paper
+# ttbi — coupled train–track–bridge dynamics.  make deps | make | make test | make baseline | make bench
+#        | make paper
 #        | make install [PREFIX=/usr/local] [DESTDIR=] | make uninstall
 #   make asan | make valgrind | make fuzz FUZZ_SECONDS=N  (issue 9: sanitizers and fuzzing)
 # Settings (override on the command line, e.g. make CC=clang).  CFLAGS and LDFLAGS of the command
@@ -56,7 +57,7 @@ endif
 TEST_SUPPORT := $(filter-out $(TEST_SRC),$(wildcard tests/*.c))
 TEST_SUPPORT_OBJ := $(TEST_SUPPORT:tests/%.c=$(BUILD)/obj/tests/%.o)
 
-.PHONY: all deps test test-prefix check-layers bench paper plots clean install uninstall FORCE asan valgrind \
+.PHONY: all deps test baseline test-prefix check-layers bench paper plots clean install uninstall FORCE asan valgrind \
   fuzz
 .SECONDARY: $(TEST_SUPPORT_OBJ)
 
@@ -143,6 +144,11 @@ test-prefix: all
 
 test: all $(TEST_BIN) test-prefix check-layers
 	@sh tests/run_tests.sh $(TEST_BIN)
+
+# The regression baselines of the shipped cases (tests/test_baselines.c), rewritten from fresh
+# runs of build/ttbi; the commit that changes tests/baselines/ says why.
+baseline: all $(BUILD)/tests/test_baselines
+	./$(BUILD)/tests/test_baselines --write
 
 # The layers of src/ include and call one way only (README, Code map).
 check-layers: $(LIB_OBJ) $(CLI_OBJ)
