@@ -8,7 +8,7 @@
  *     (during the crossing and in free vibration after it), also at resonance ω_1 = Ω_1;
  *   - the sprung mass: convergence in dt (observed order ≈ 4 and peak change) and in n_modes, the
  *     published peak range, the limit k → ∞ with M small (→ moving force M g), the sample API.
- * The numbers quoted in the report are printed by test_report_numbers.
+ * The numbers the README quotes are printed, and checked, by test_report_numbers.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -402,25 +402,58 @@ static void test_sprung_mass_samples(void **state)
     assert_int_equal(ref_sprung_mass_peaks_compute(&p, 20, 1e-5, &pk), REF_EINVAL);
 }
 
-/* Prints the reference numbers (converged: 80 modes, dt = 1e-5 s). */
+/* The mid-span deflection of the moving force from the closed-form modal series (Frýba), summed
+ * here independently of reference_beam.c: mode j (odd: sin(jπ/2) = ±1) contributes
+ * 2PL³/(j⁴π⁴EI) · [sin(jΩt) − α_j sin(ω_j t)]/(1 − α_j²), Ω = πv/L, α_j = jΩ/ω_j, for t ≤ L/v. */
+static double midspan_series_m(double t, int n_modes)
+{
+    double w = 0.0, Omega = pi_ * MF_V / MF_L;
+    for (int j = 1; j <= n_modes; j += 2) {
+        double omega_j = pow(j * pi_ / MF_L, 2) * sqrt(MF_EI / MF_M), alpha = j * Omega / omega_j;
+        double amp = 2.0 * MF_P * pow(MF_L, 3) / (pow(j * pi_, 4) * MF_EI) / (1.0 - alpha * alpha);
+        w += ((j / 2) % 2 ? -1.0 : 1.0) * amp * (sin(j * Omega * t) - alpha * sin(omega_j * t));
+    }
+    return w;
+}
+
+/* The reference numbers the README's verification table and the report quote (converged: 80
+ * modes, dt = 1e-5 s), printed and checked: the moving-force peak against the series summed here
+ * with 160 modes on a scan of the crossing (1e-5 s, refined to 1e-9 s), the ratio to the static
+ * PL³/48EI in the dynamic range; the sprung mass converged in modes (40 → 80: measured 4e-7 for
+ * the deflection, 7e-6 for the acceleration), the values the README quotes (2.4073 mm,
+ * 0.1480 m/s²), and above the moving force P = M g by its own bounce (measured +0.43 %). */
 static void test_report_numbers(void **state)
 {
     (void)state;
     double tp;
     double pk = ref_moving_force_peak_deflection_m(MF_L / 2, MF_L / MF_V, 1e-3, MF_L, MF_EI, MF_M, MF_P,
                                                    MF_V, 80, &tp);
+    double wst = MF_P * MF_L * MF_L * MF_L / (48.0 * MF_EI);
     print_message("moving force P = %.1f N, v = %.2f m/s, 80 modes: peak w(L/2) = %.6f mm at t = %.5f s"
                   " (static %.6f mm)\n",
-                  MF_P, MF_V, pk * 1e3, tp, MF_P * MF_L * MF_L * MF_L / (48.0 * MF_EI) * 1e3);
+                  MF_P, MF_V, pk * 1e3, tp, wst * 1e3);
+    double t_best = 0.0, w_best = 0.0;
+    for (double t = 0.0; t <= MF_L / MF_V; t += 1e-5)
+        if (fabs(midspan_series_m(t, 160)) > w_best) w_best = fabs(midspan_series_m(t, 160)), t_best = t;
+    for (double t = t_best - 1e-5; t <= t_best + 1e-5; t += 1e-9)
+        if (fabs(midspan_series_m(t, 160)) > w_best) w_best = fabs(midspan_series_m(t, 160));
+    assert_close(pk, w_best, 1e-6, 0.0);
+    assert_true(pk / wst > 1.05 && pk / wst < 1.12);
     ref_sprung_mass_params p;
     ref_sprung_mass_params_yang_yau_1997(&p);
-    for (int n = 10; n <= 80; n *= 2) {
-        ref_sprung_mass_peaks k;
-        assert_int_equal(ref_sprung_mass_peaks_compute(&p, n, 1e-5, &k), REF_OK);
+    ref_sprung_mass_peaks k[4];
+    for (int i = 0, n = 10; n <= 80; n *= 2, i++) {
+        assert_int_equal(ref_sprung_mass_peaks_compute(&p, n, 1e-5, &k[i]), REF_OK);
         print_message("sprung mass, %d modes: peak w(L/2) = %.6f mm at t = %.5f s; peak |z''| = %.6f m/s²"
                       " at t = %.5f s\n",
-                      n, k.w_mid_peak_m * 1e3, k.w_mid_peak_t_s, k.z_acc_peak_m_s2, k.z_acc_peak_t_s);
+                      n, k[i].w_mid_peak_m * 1e3, k[i].w_mid_peak_t_s, k[i].z_acc_peak_m_s2,
+                      k[i].z_acc_peak_t_s);
     }
+    assert_close(k[3].w_mid_peak_m, k[2].w_mid_peak_m, 2e-6, 0.0);
+    assert_close(k[3].z_acc_peak_m_s2, k[2].z_acc_peak_m_s2, 2e-5, 0.0);
+    assert_close(k[3].w_mid_peak_m * 1e3, 2.4073, 0.0, 5e-5);
+    assert_close(k[3].z_acc_peak_m_s2, 0.1480, 0.0, 5e-5);
+    assert_close(k[3].w_mid_peak_m / pk, 1.0043, 0.0, 5e-4);
 }
 
 int main(void)
