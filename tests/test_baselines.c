@@ -10,11 +10,12 @@
  *     the deck filter's frequencies, the dynamic and quasi-static peak and the DAF of each span,
  *     each check's value.
  * Tolerance, from measurement: a run is deterministic on one machine (the same binary gives
- * byte-identical histories), and the same sources built with -O0 instead of -O2, or run with
- * another number of OpenBLAS threads, changed no printed digit of these summaries.  Across
- * x86_64 machines with Debian's libraries (another KLU ordering or LAPACK/OpenBLAS kernel, FFTW
- * plans) round-off may differ in the last digits, so rtol = 1e-6 (a 1 % change of a physical
- * parameter moves these numbers by 1e-4 .. 1e-2, see tests/README.md); atol, stored per number
+ * byte-identical histories), and the same sources built with -O0 instead of -O2 (GCC 12,
+ * Debian 12's KLU and reference LAPACK) changed no printed digit of these summaries (10
+ * significant digits).  Across x86_64 machines with Debian's libraries (OpenBLAS for LAPACK's
+ * eigenproblems, FFTW plans chosen at run time) round-off may differ in the last digits, so
+ * rtol = 1e-6, five orders above round-off, while a 1 % change of a physical parameter moves
+ * these numbers by 1e-4 .. 1e-2 (tests/README.md, "Baselines"); atol, stored per number
  * by make baseline, is rtol times the scale of the number's group (a probe's absolute maximum for
  * its max and min; the largest span's peak for each span's; a check's limit) plus one unit of
  * the last digit the summary prints, so that a min that is round-off around 0, or a peak of a
