@@ -334,7 +334,10 @@ static void test_baseline(void **state)
     int n = compare(r, &s, &b, report, sizeof report);
     free(s.e);
     free(b.e);
-    if (n > 0) fail_msg("%s (%s): %d numbers differ from %s:\n%s", r->name, r->what, n, path, report);
+    if (n > 0) {
+        printf("%s (%s): %d numbers differ from %s:\n%s", r->name, r->what, n, path, report);
+        fail_msg("%s: %d numbers differ from %s", r->name, n, path);
+    }
 }
 
 static int write_all(void)
