@@ -142,8 +142,9 @@ test-prefix: all
 	@$(MAKE) --no-print-directory uninstall PREFIX=$(TEST_UNINSTALLED) >/dev/null
 	@$(MAKE) --no-print-directory install PREFIX=$(TEST_PREFIX) >/dev/null
 
-test: all $(TEST_BIN) test-prefix check-layers
-	@sh tests/run_tests.sh $(TEST_BIN)
+# A layering violation fails make test but does not hide the tests' results.
+test: all $(TEST_BIN) test-prefix $(LIB_OBJ) $(CLI_OBJ)
+	@sh tests/check_layers.sh $(BUILD)/obj; layers=$$?; sh tests/run_tests.sh $(TEST_BIN) && exit $$layers
 
 # The regression baselines of the shipped cases (tests/test_baselines.c), rewritten from fresh
 # runs of build/ttbi; the commit that changes tests/baselines/ says why.
