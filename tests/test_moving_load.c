@@ -50,7 +50,7 @@ static void test_moving_force_fryba(void **state)
     double rms = sqrt(sum_sq / (double)n);
     print_message("moving force: peak %.6e m, RMS difference %.3e m = %.4f %% of the peak\n", peak,
                   rms, 100 * rms / peak);
-    assert_true(rms < 0.01 * peak);
+    assert_true(rms < 1e-3 * peak); /* measured 0.026 % */
     assert_close(peak, 2.3969e-3, 1e-3, 0); /* the reference itself: Frýba's series */
     ttbi_sim_free(sim);
 }
@@ -82,8 +82,9 @@ static void test_sprung_mass_yang_yau(void **state)
     print_message("sprung mass: peak deflection %.6e m (reference %.6e), peak acceleration "
                   "%.5f m/s^2 (reference %.5f)\n", peak_w, ref.w_mid_peak_m, peak_acc,
                   ref.z_acc_peak_m_s2);
-    assert_close(peak_w, ref.w_mid_peak_m, 0.01, 0);
-    assert_close(peak_acc, ref.z_acc_peak_m_s2, 0.03, 0);
+    /* measured: −0.017 % and +0.03 %; a 1 % heavier girder moves them by +0.2 % and −1.2 % */
+    assert_close(peak_w, ref.w_mid_peak_m, 1e-3, 0);
+    assert_close(peak_acc, ref.z_acc_peak_m_s2, 3e-3, 0);
     assert_close(ref.w_mid_peak_m, 2.41e-3, 0.01, 0);
     ttbi_sim_free(sim);
 }

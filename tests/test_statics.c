@@ -175,14 +175,16 @@ static void test_rail_on_ballast_winkler(void **state)
     solve_static(n, &t, x);
     const double k = c.track.k_rb_N_m2, EI = c.track.E_Pa * c.track.inertia_m4;
     const double beta = pow(k / (4 * EI), 0.25);
-    assert_close(x[tm.elements[e].dof[0]], P * beta / (2 * k), 1e-2, 0);
+    /* measured: −0.06 % at the load and 0.05 % of the peak one element away (0.5 m elements); a
+     * 1 % stiffer ballast moves both by 0.7–0.8 % */
+    assert_close(x[tm.elements[e].dof[0]], P * beta / (2 * k), 2e-3, 0);
     /* the deflection line w = Pβ/(2k) e^{−βx}(cos βx + sin βx) one element away */
     double xr = tm.elements[e + 1].x0_m - x_load;
     double w_exact = P * beta / (2 * k) * exp(-beta * xr) * (cos(beta * xr) + sin(beta * xr));
     print_message("Winkler: beta = %.4f 1/m, peak %.6e m (exact %.6e), at %.2f m %.4e (exact %.4e)\n",
                   beta, x[tm.elements[e].dof[0]], P * beta / (2 * k), xr, x[tm.elements[e + 1].dof[0]],
                   w_exact);
-    assert_close(x[tm.elements[e + 1].dof[0]], w_exact, 0, 0.02 * P * beta / (2 * k));
+    assert_close(x[tm.elements[e + 1].dof[0]], w_exact, 0, 2e-3 * P * beta / (2 * k));
     free(x);
     triplets_free(&t);
     track_mesh_free(&tm);
