@@ -58,10 +58,10 @@ int cli_calibrate(int argc, char **argv);
 /* The figures of a study directory (sweep.csv, sweep_stats.csv, points/); an exit code. */
 int cli_plot_study(const char *dir);
 /* gnuplot on plots/SCRIPT.gp with dir, plots and extra_vars ("a='x'; b=2") set: 0 on success,
- * −1 if gnuplot is missing, 1 if it failed (cli_gnuplot.c).  cli_plots_dir() is the directory of
- * the scripts. */
+ * −1 if gnuplot is missing, 1 if it failed (cli_gnuplot.c).  cli_plots_dir is the directory of
+ * the scripts (cli_data_dir "plots", into buf of size bytes when it is built). */
 int cli_gnuplot(const char *dir, const char *script, const char *extra_vars);
-const char *cli_plots_dir(void);
+const char *cli_plots_dir(char *buf, size_t size);
 
 /* `ttbi crosscheck`: Newmark and IDA on the same case into DIR/newmark and DIR/ida, compared;
  * tolerances in % (of the Newmark peak); an exit code. */
@@ -82,6 +82,12 @@ int cli_sweep(const char *study_path, const char *dir, long jobs, int mpi,
 void cli_signals_install(void);
 int cli_signal_received(void);
 int cli_signal_exit_code(void);
+
+/* The directory NAME ("plots", "cases") of the program's data: the environment variable env_name
+ * if set, else the one beside the executable (installed: ../share/ttbi/NAME; a checkout's
+ * build/ttbi: ../NAME), else NAME itself (cli_data_dir.c).  The result is env's value, buf
+ * (filled), or name. */
+const char *cli_data_dir(const char *name, const char *env_name, char *buf, size_t size);
 
 /* Exit code for a library status. */
 int cli_exit_code(ttbi_status st);

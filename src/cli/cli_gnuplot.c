@@ -1,8 +1,8 @@
 /*
  * cli_gnuplot.c — running one gnuplot script of plots/ (cli.h, cli_gnuplot), for the figures of
  * a run (cli_plot.c) and of a study (cli_plot_study.c).  The scripts are found in
- * $TTBI_PLOTS_DIR, else in the directory the command line was built with; gnuplot is
- * $TTBI_GNUPLOT, else the one on the PATH.
+ * $TTBI_PLOTS_DIR, else beside the executable (cli_data_dir.c); gnuplot is $TTBI_GNUPLOT, else
+ * the one on the PATH.
  */
 #include <errno.h>
 #include <spawn.h>
@@ -14,21 +14,17 @@
 
 extern char **environ;
 
-#ifndef TTBI_PLOTS_DIR
-#define TTBI_PLOTS_DIR "plots"
-#endif
-
-const char *cli_plots_dir(void)
+const char *cli_plots_dir(char *buf, size_t size)
 {
-    const char *env = getenv("TTBI_PLOTS_DIR");
-    return env && *env ? env : TTBI_PLOTS_DIR;
+    return cli_data_dir("plots", "TTBI_PLOTS_DIR", buf, size);
 }
 
 int cli_gnuplot(const char *dir, const char *script, const char *extra_vars)
 {
-    char vars[8192], path[1200];
-    snprintf(vars, sizeof vars, "dir='%s'; plots='%s'; %s", dir, cli_plots_dir(), extra_vars);
-    snprintf(path, sizeof path, "%s/%s.gp", cli_plots_dir(), script);
+    char vars[8192], path[1200], plots_buf[1024];
+    const char *plots_path = cli_plots_dir(plots_buf, sizeof plots_buf);
+    snprintf(vars, sizeof vars, "dir='%s'; plots='%s'; %s", dir, plots_path, extra_vars);
+    snprintf(path, sizeof path, "%s/%s.gp", plots_path, script);
     const char *gnuplot = getenv("TTBI_GNUPLOT") ? getenv("TTBI_GNUPLOT") : "gnuplot";
     char *argv[] = {(char *)gnuplot, "-e", vars, path, NULL};
     pid_t pid;

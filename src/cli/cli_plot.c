@@ -113,7 +113,9 @@ int cli_plot(const char *dir, const char *measured)
             printf("wrote %s/%s.png\n", dir, plots[i].script);
             drawn++;
         } else {
-            fprintf(stderr, "ttbi: gnuplot failed on %s/%s.gp\n", cli_plots_dir(), plots[i].script);
+            char buf[1024];
+            fprintf(stderr, "ttbi: gnuplot failed on %s/%s.gp\n", cli_plots_dir(buf, sizeof buf),
+                    plots[i].script);
             failed++;
         }
     }
