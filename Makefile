@@ -1,7 +1,7 @@
 # ttbi — coupled train–track–bridge dynamics.  make deps | make | make test | make baseline | make bench
 #        | make paper
 #        | make install [PREFIX=/usr/local] [DESTDIR=] | make uninstall
-#   make asan | make valgrind | make fuzz FUZZ_SECONDS=N  (issue 9: sanitizers and fuzzing)
+#   make asan | make valgrind | make fuzz FUZZ_SECONDS=N  (sanitizers and fuzzing)
 # Settings (override on the command line, e.g. make CC=clang).  CFLAGS and LDFLAGS of the command
 # line or the environment are added after the flags the build needs (ALL_CFLAGS), never instead.
 CC      ?= cc
@@ -155,7 +155,7 @@ baseline: all $(BUILD)/tests/test_baselines
 check-layers: $(LIB_OBJ) $(CLI_OBJ)
 	@sh tests/check_layers.sh $(BUILD)/obj
 
-# Benchmarks (issue 4; tests/bench/README.md): build/bench/ttbi_bench prints the report and writes
+# Benchmarks (tests/bench/README.md): build/bench/ttbi_bench prints the report and writes
 # build/bench/report.txt.  Octave, for the A\b comparison only, is used when installed (it is not
 # part of make deps: `apt-get install octave`); without it the comparison is reported as not run.
 CHOLMOD_LIBS ?= -lcholmod

@@ -1,5 +1,5 @@
 /*
- * test_alloc_failure.c — the library survives running out of memory (issue 10, check 3).
+ * test_alloc_failure.c — the library survives running out of memory.
  *
  * This program is linked with -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free, so
  * every allocation of the library's own code (the static libttbi.a) goes through the wrappers

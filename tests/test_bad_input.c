@@ -1,5 +1,5 @@
 /*
- * test_bad_input.c — issue 9, check 1: every class of nonsense input of tests/bad_inputs.md ends
+ * test_bad_input.c — every class of nonsense input of tests/bad_inputs.md ends
  * with exit 2 and one message naming the key, the value and the limit, and writes nothing (the
  * output directory is not created).  Each input is small-system.yaml (or a fixture) with one
  * value changed; none builds its model, so each ends in milliseconds.

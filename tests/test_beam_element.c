@@ -1,5 +1,5 @@
 /*
- * test_beam_element.c — the frame element against independent references (issue 2, check 1):
+ * test_beam_element.c — the frame element against independent references:
  * the textbook prismatic element, a high-order numerical integration of the variable section,
  * symmetry, and rigid-body motions without strain energy.
  */

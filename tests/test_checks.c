@@ -1,5 +1,5 @@
 /*
- * test_checks.c — the code checks against hand-computed values (issue 12):
+ * test_checks.c — the code checks against hand-computed values:
  *   Sperling's index of a pure sine, W = 0.896 (A³ F(f) / f)^(1/10), A in cm/s², in each branch
  *   of the weighting F(f), and of two sines (the sum of W¹⁰);
  *   the EN 1990 cut-off max(30 Hz, 1.5 f1, f3) from given modes, and 30 Hz without modes for a

@@ -1,7 +1,7 @@
 /*
- * test_cli.c — the command line as a script sees it (issue 2, checks 8 and 10; issue 3, check 7):
+ * test_cli.c — the command line as a script sees it:
  * bad input exits 2 with FILE:LINE:COLUMN and writes nothing; a diverging run exits 1 and keeps
- * its partial history and a summary saying complete: false (issue 9); a good run exits 0 and leaves no temporary file; the plot command
+ * its partial history and a summary saying complete: false; a good run exits 0 and leaves no temporary file; the plot command
  * renders valid PNG files.
  */
 #include <stdio.h>
@@ -185,7 +185,8 @@ static void test_missing_gnuplot_is_a_message(void **state)
     assert_non_null(strstr(err, "gnuplot not found"));
 }
 
-/* Issue 9 reversed issue 2's rule "a diverged run leaves no history or summary": the history up
+/* A stopped run keeps what it had (README "Commands"; an earlier rule was "a diverged run
+ * leaves no history or summary"): the history up
  * to the last good step is kept and summary.yaml says complete: false with the reason
  * (tests/test_run_faults.c checks their content). */
 static void test_diverging_run_exits_1_with_partial_outputs(void **state)

@@ -1,5 +1,5 @@
 /*
- * test_coupled.c — the full train–track–bridge system (issue 2, checks 7–9): static wheel loads
+ * test_coupled.c — the full train–track–bridge system: static wheel loads
  * at rest, loss of contact over a deep dip, and KLU refactorisation against a fresh factorisation.
  */
 #include <math.h>

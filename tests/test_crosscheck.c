@@ -1,5 +1,5 @@
 /*
- * test_crosscheck.c — Newmark and SUNDIALS IDA on the same assembled equations (issue 5):
+ * test_crosscheck.c — Newmark and SUNDIALS IDA on the same assembled equations:
  * a damped single-DOF oscillator under a step load against its closed form (Newmark second
  * order, IDA to its tolerance); the small system with a sine irregularity and a shortened
  * Yellow River case, peaks within 0.5 % (displacement) / 3 % (acceleration, wheel forces) and RMS

@@ -1,5 +1,5 @@
 /*
- * test_crosscheck_cases.c — issue 9, check 5: `ttbi crosscheck` passes on every shipped case of
+ * test_crosscheck_cases.c — `ttbi crosscheck` passes on every shipped case of
  * cases/, accelerations judged low-passed at the printed frequency.  Each case is shortened with
  * --set to keep the test short (IDA takes ~20 µs per internal step on the beam cases); the full
  * cases were run by hand (README.md, "IDA cross-check").

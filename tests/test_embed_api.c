@@ -1,5 +1,5 @@
 /*
- * test_embed_api.c — the embedding API of ttbi.h (issue 10): version and status names, a case
+ * test_embed_api.c — the embedding API of ttbi.h: version and status names, a case
  * from memory, the observer against history.csv, ttbi_sim_advance in slices against one run,
  * what a second run and mixed calls start from, cancellation by the observer, the last error in
  * the handle, the IDA integrator observed, two simulations in two threads, and a library that

@@ -1,5 +1,5 @@
 /*
- * test_envelope.c — the deck envelope and the dynamic amplification (issue 12):
+ * test_envelope.c — the deck envelope and the dynamic amplification:
  *   the envelope of the girder node under a probe equals the probe (displacement, raw and
  *   low-passed acceleration, the same filter), on the constant force crossing a beam (Frýba);
  *   the quasi-static peak of a force crossing a simply supported beam is P L³ / (48 E I) at

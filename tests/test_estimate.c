@@ -1,5 +1,5 @@
 /*
- * test_estimate.c — issue 9: the size estimate made before building is an upper bound of the
+ * test_estimate.c — the size estimate made before building is an upper bound of the
  * model actually built (DOFs, nonzeros) within a small factor, gets the steps right, and its
  * memory covers the peak the build and a few hundred steps really take; limits refuse above
  * them; the resolution warnings fire where the step or the rail mesh under-resolve the shortest

@@ -1,5 +1,5 @@
 /*
- * test_fuzz_regressions.c — issue 9: the fuzz targets of tests/fuzz, built with the ordinary
+ * test_fuzz_regressions.c — the fuzz targets of tests/fuzz, built with the ordinary
  * compiler, replay their seed corpus (with the corpus grown by the issue-9 runs) and every
  * regression input of tests/fuzz/regressions (each
  * crash a fuzzer found, and hand-made edge cases).  A target aborts when an invariant fails; the

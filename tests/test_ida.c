@@ -1,5 +1,5 @@
 /*
- * test_ida.c — the IDA integrator (src/ida_integrator.c, issue 5) on small hand-built models of
+ * test_ida.c — the IDA integrator (src/solve/ida_integrator.c) on small hand-built models of
  * M ẍ + C ẋ + K(t) x = F(t) (paper §3.4, Eq. 36; src/MODEL.md "Integration"):
  *
  * 1. a damped single-DOF oscillator under a step load F against the closed form

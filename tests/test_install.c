@@ -1,5 +1,5 @@
 /*
- * test_install.c — the library as installed (issue 10): `make test` first installs into
+ * test_install.c — the library as installed: `make test` first installs into
  * TEST_PREFIX (and installs into TEST_UNINSTALLED and uninstalls again).  The installed tree is
  * complete, libttbi.so exports only ttbi_* under the soname libttbi.so.MAJOR, the library has no
  * writable global data, the installed example programs and the README's minimal program build

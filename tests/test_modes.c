@@ -1,5 +1,5 @@
 /*
- * test_modes.c — natural frequencies of a simply supported beam (issue 2, check 3): the first
+ * test_modes.c — natural frequencies of a simply supported beam: the first
  * three vertical modes of the FE bridge within 0.1 % of (jπ/L)²√(EI/m).
  */
 #include <math.h>

@@ -1,6 +1,5 @@
 /*
- * test_moving_load.c — the coupled solver on the classical single-span benchmarks (issue 2,
- * checks 4 and 5): a constant force crossing a simply supported beam against Frýba's closed-form
+ * test_moving_load.c — the coupled solver on the classical single-span benchmarks: a constant force crossing a simply supported beam against Frýba's closed-form
  * modal series, and the Yang & Yau (1997) sprung mass against an independent modal solution.
  */
 #include <math.h>

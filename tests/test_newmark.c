@@ -1,6 +1,6 @@
 /*
  * test_newmark.c — the hand-coded Newmark loop on the free vibration of a simply supported beam
- * (issue 2, check 6): energy ½vᵀMv + ½xᵀKx conserved to 1e-9 over 1000 steps (average
+ *: energy ½vᵀMv + ½xᵀKx conserved to 1e-9 over 1000 steps (average
  * acceleration is energy-conserving for linear undamped systems), and the observed order of
  * accuracy in dt, fitted over four halvings against the exact modal solution φ cos(ωt).
  */

@@ -1,5 +1,5 @@
 /*
- * test_run_faults.c — issue 9, checks 2 and 4: a run that stops keeps what it had.  A diverging
+ * test_run_faults.c — a run that stops keeps what it had.  A diverging
  * and a singular run exit 1 with one message (time, subsystem, DOF, value) and leave the history
  * up to their last good step and a summary saying complete: false and why; SIGINT and SIGTERM
  * stop a running CLI at the end of a step (exit 130, 143) with the same partial outputs; a full

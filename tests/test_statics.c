@@ -1,6 +1,6 @@
 /*
  * test_statics.c — static solutions of the assembled bridge and track against hand solutions
- * (issue 2, check 2): simply supported beam PL³/48EI, two-span continuous beam reactions, a
+ *: simply supported beam PL³/48EI, two-span continuous beam reactions, a
  * fixed-base portal frame with rigid joints (slope–deflection), and the rail on the ballast under a
  * wheel load against Winkler's infinite beam w = Pβ/(2k), β = (k/4EI)^¼.
  */

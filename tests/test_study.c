@@ -1,5 +1,5 @@
 /*
- * test_study.c — study files (issue 8): the expansion of axes (product and zip) and seeds into
+ * test_study.c — study files: the expansion of axes (product and zip) and seeds into
  * points in the documented order, each point's overrides and the case they make, and every
  * point validated before anything runs, with the error at the line and column of the study file.
  */

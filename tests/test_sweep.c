@@ -1,5 +1,5 @@
 /*
- * test_sweep.c — `ttbi sweep` as a script sees it (issue 8, check 4 and 6): -j 1, -j 2 and
+ * test_sweep.c — `ttbi sweep` as a script sees it: -j 1, -j 2 and
  * mpirun -np 2 --mpi give byte-identical tables; the statistics over seeds agree with the rows
  * they summarise; a complete point is not run again and an interrupted study resumes; a failing
  * point is reported while the others run; a bad study writes nothing.  On the small PSD case,

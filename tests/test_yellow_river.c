@@ -1,5 +1,5 @@
 /*
- * test_yellow_river.c — the paper's case (issue 3, checks 3, 5 and 8): the full Yellow River run
+ * test_yellow_river.c — the paper's case: the full Yellow River run
  * completes, its summary has every probe, the peak mid-span displacement is within ±15 % of the
  * measured 17.13 mm, the timing is recorded; and, on a shortened train, halving dt or the rail
  * element length changes the peak mid-span displacement by < 0.5 % and acceleration by < 3 %.

@@ -1,5 +1,5 @@
 /*
- * bench.c — the benchmark suite of ttbi (issue 4; tests/bench/README.md): `make bench`.
+ * bench.c — the benchmark suite of ttbi (tests/bench/README.md): `make bench`.
  *
  * Runs, each in its own child process pinned to one CPU (so that each peak RSS is its own and
  * the run uses one core), each through ttbi_sim_run:
@@ -56,7 +56,7 @@ enum {
     OPTION_REPS = 40      /* per matrix and operation in the side-by-side table */
 };
 
-/* Targets of issue 4. */
+/* The performance targets (README "Performance"). */
 static const double target_overhead = 1.3;
 static const double target_exponent = 1.1;
 static const double target_naive_ratio = 2.0;
@@ -1066,7 +1066,7 @@ static void report_targets(const variant_result *full, const variant_result *hal
                            const variant_result *cap, const octave_result *o, const fits *f,
                            int quick)
 {
-    out("\n8. Targets of issue 4 (measured in this run; nothing is asserted)\n");
+    out("\n8. Targets (measured in this run; nothing is asserted)\n");
     if (full->ok && cap->ok && cap->n_rows > 0 && cap->rows[0].ok) {
         /* the denominator: one refactor + one solve of the matrices the steps factored, captured
          * along the run (the final matrix alone is lighter: most wheels have left the track) */

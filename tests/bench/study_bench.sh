@@ -1,5 +1,5 @@
 #!/bin/sh
-# study_bench.sh — the throughput of `ttbi sweep` (issue 8): the same eight-point study with one
+# study_bench.sh — the throughput of `ttbi sweep`: the same eight-point study with one
 # and with two worker processes (the ratio of wall times, target >= 1.8 on 2 cores), then 100
 # seeds of the full Yellow River case with one worker per core (target <= 10 minutes here).
 # Usage: sh tests/bench/study_bench.sh REPORT [quick]; appends its section to REPORT.

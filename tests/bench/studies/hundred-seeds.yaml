@@ -1,5 +1,5 @@
-# 100 irregularity samples of the full Yellow River case (tests/bench/study_bench.sh; issue 8's
-# target: 10 minutes on this 2-core machine).
+# 100 irregularity samples of the full Yellow River case (tests/bench/study_bench.sh; the
+# studies' target: 10 minutes on this 2-core machine).
 name: bench-hundred-seeds
 base: ../../../cases/yellow-river.yaml
 axes:
