@@ -402,10 +402,15 @@ TTBI_API size_t ttbi_sim_span_count(const ttbi_sim *sim);
 TTBI_API ttbi_status ttbi_sim_span_result(const ttbi_sim *sim, size_t i, ttbi_span_result *out,
                                           ttbi_error *err);
 
+/* The bridges of more DOFs than this have no modes computed for the deck filter (a dense
+ * eigenproblem: 40 n² bytes, O(n³) time). */
+enum { TTBI_DECK_FILTER_MAX_BRIDGE_DOFS = 1500 };
+
 /* The low-pass of the deck acceleration check (EN 1990 A2.4.4.2.1): cutoff_Hz = max(30 Hz,
  * 1.5 f1, f3) of the bridge's first and third vertical modes, or the case's checks.deck_lowpass_Hz
- * (from_case = 1; f1_Hz, f3_Hz NAN), or 30 Hz for a bridge of more than 1500 DOFs, whose dense
- * eigenproblem is not solved for it (modes_skipped = 1; f1_Hz, f3_Hz NAN).  Available from
+ * (from_case = 1; f1_Hz, f3_Hz NAN), or 30 Hz for a bridge of more than
+ * TTBI_DECK_FILTER_MAX_BRIDGE_DOFS, whose dense eigenproblem is not solved for it
+ * (modes_skipped = 1; f1_Hz, f3_Hz NAN).  Available from
  * ttbi_sim_create on.  Growable. */
 typedef struct {
     size_t size;        /* sizeof(ttbi_deck_filter), set by the caller */
