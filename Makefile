@@ -220,10 +220,12 @@ clean:
 	rm -rf $(BUILD) build-asan $(FUZZ_BUILD)
 
 # The whole suite under AddressSanitizer and UBSan, in its own build directory; the CLI tests run
-# the instrumented CLI (TTBI_CLI).  Any report fails the run (halt_on_error, leaks included).
+# the instrumented CLI (TTBI_CLI).  Any report fails the run (halt_on_error, leaks included), but
+# for the C library's own leaks listed in tests/lsan.supp.
 SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 asan:
 	ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TTBI_CLI=./build-asan/ttbi \
 	  $(MAKE) BUILD=build-asan CC="$(CC) $(SAN_FLAGS)" OPT="-O1 -g" SANITIZE=address test
 

@@ -346,7 +346,9 @@ static void test_errors_are_kept_in_the_handle(void **state)
     assert_int_equal(ttbi_sim_run(NULL, NULL, NULL, 0, NULL, NULL, &err), TTBI_ERR_INPUT);
     assert_int_equal(ttbi_sim_set_observer(NULL, observe, &s, NULL), TTBI_ERR_INPUT);
     assert_null(ttbi_sim_last_error(NULL));
-    assert_int_equal(ttbi_sim_create(NULL, &sim, &err), TTBI_ERR_INPUT);
+    ttbi_sim *none = sim;
+    assert_int_equal(ttbi_sim_create(NULL, &none, &err), TTBI_ERR_INPUT);
+    assert_null(none); /* *out is NULL on error */
     ttbi_sim_free(sim);
     /* the IDA integrator runs whole only */
     const char *ida[] = {"solver.integrator=ida"};
