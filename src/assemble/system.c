@@ -455,6 +455,17 @@ static double penetration_of(const coupled_system *s, const wheel_state *w, cons
     return y;
 }
 
+double system_wheel_load_N(const coupled_system *s, long k, const double *x)
+{
+    const wheel_state *w = &s->wheels[k];
+    const vehicle_model *v = &s->vehicles[w->vehicle];
+    const vehicle_wheel *vw = &v->wheels[w->local];
+    if (w->element < 0) return 0.0;
+    const double alpha = end_blend(s, w->x_m);
+    if (v->n_dof == 0) return alpha * vw->force_N;
+    return w->in_contact ? alpha * vw->k_N_m * penetration_of(s, w, x) : 0.0;
+}
+
 long system_evaluate_contacts(coupled_system *s, const double *x)
 {
     long disagree = 0;

@@ -101,6 +101,11 @@ long system_update_contacts(coupled_system *s, const double *x);
 void system_penetrations(coupled_system *s, double t_s, const double *x, double *y_m);
 long system_liftable_wheels(const coupled_system *s);
 
+/* The downward force wheel k puts on the beam it runs on at displacement x: the moving force,
+ * or k_wr y of a wheel in contact, times the rail's share α near the track ends (Eq. 35); 0 for
+ * a wheel off the modelled track or lifted. */
+double system_wheel_load_N(const coupled_system *s, long k, const double *x);
+
 /* Value N·d of the running track (rail or girder) at x, and of the girder alone. */
 double system_track_value(const coupled_system *s, const double *d, double x_m);
 double system_girder_value(const coupled_system *s, const double *d, double x_m);

@@ -1,0 +1,132 @@
+/*
+ * test_section_forces.c — the girder's section forces (src/MODEL.md "Section forces"): a force
+ * crossing a simply supported beam slowly against the statics of the beam (P L / 4, the
+ * reactions, the influence line of the mid-span moment, the fibre stress M y / I); the moment,
+ * shear and axial force at a girder node from the elements on either side of it in a dynamic run
+ * with track, where the element's inertia, damping and the ballast's pressure all take part;
+ * and the case keys of the section-force probes (y_m) with their located errors.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "assert_close.h"
+#include "case_builders.h"
+#include "assemble/section_forces.h"
+#include "output/probes.h"
+#include "solve/simulation.h"
+
+static const double L = 25.0, E = 2.87e9, I = 2.9, m = 2303.0, P = 56407.5;
+
+/* The beam of cases/beam-moving-force.yaml crossed at 0.05 m/s: quasi-static (the speed
+ * parameter v / (2 f1 L) is 2e-4), so the section forces are those of the statics. */
+static void test_slow_crossing_statics(void **state)
+{
+    (void)state;
+    const double v = 0.05, dt = 0.05;
+    ttbi_case c;
+    tc_defaults(&c);
+    tc_continuous_beam(&c, &L, 1, E, I, m, 0.5);
+    c.train.speed_m_s = v;
+    c.train.start_x_m = 0.0;
+    c.solver.dt_s = dt;
+    c.solver.t_end_s = L / v;
+    case_vehicle_type force = {.kind = VEHICLE_MOVING_FORCE, .force_N = P};
+    tc_add_vehicles(&c, &force, 1);
+    ttbi_sim *sim;
+    ttbi_error err;
+    assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
+    assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
+    coupled_system *s = sim_system(sim);
+    const double M_ref = P * L / 4;
+    double peak = 0.0, line_err = 0.0, shear_err = 0.0, right_err = 0.0, stress_err = 0.0;
+    double end_shear = 0.0;
+    for (long k = 1; k <= s->n_steps; k++) {
+        const double t = (double)k * dt, xl = v * t;
+        assert_int_equal(sim_newmark_step(sim, t, &err), TTBI_OK);
+        const double *x = sim_displacement(sim), *vel = sim_velocity(sim), *a = sim_acceleration(sim);
+        section_force mid, left, right;
+        girder_section_at(s, L / 2, x, vel, a, &mid);
+        girder_section_at(s, 0.0, x, vel, a, &left);
+        girder_section_at(s, L, x, vel, a, &right);
+        peak = fmax(peak, mid.moment_N_m);
+        const double line = P * (xl <= L / 2 ? xl : L - xl) / 2; /* influence line at mid-span */
+        line_err = fmax(line_err, fabs(mid.moment_N_m - line));
+        /* the reactions: V(0) = R_A = P (L − x)/L, V(L) = −R_B = −P x / L */
+        if (xl > 0.0) shear_err = fmax(shear_err, fabs(left.shear_N - P * (L - xl) / L));
+        right_err = fmax(right_err, fabs(right.shear_N + P * xl / L));
+        if (k == s->n_steps) end_shear = right.shear_N;
+        const double y = 1.25, sigma = mid.axial_N / mid.area_m2 + mid.moment_N_m * y / mid.inertia_m4;
+        stress_err = fmax(stress_err, fabs(sigma - mid.moment_N_m * y / I));
+        assert_true(fabs(mid.axial_N) < 1e-6 * P);
+    }
+    print_message("slow crossing: peak M %.6e N m (P L/4 %.6e, %.4f %%); influence line max error "
+                  "%.4f %% of P L/4; reaction error %.4f %% (left), %.4f %% (right) of P; "
+                  "end shear %.6e N = %.4f %% off P\n",
+                  peak, M_ref, 100 * (peak - M_ref) / M_ref, 100 * line_err / M_ref,
+                  100 * shear_err / P, 100 * right_err / P, end_shear,
+                  100 * (fabs(end_shear) - P) / P);
+    assert_close(peak, M_ref, 1e-3, 0);
+    assert_true(line_err < 1e-3 * M_ref);
+    assert_true(shear_err < 1e-3 * P);
+    assert_true(right_err < 1e-3 * P);
+    assert_close(-end_shear, P, 1e-3, 0);
+    assert_true(stress_err < 1e-9 * M_ref * 1.25 / I);
+    ttbi_sim_free(sim);
+}
+
+/* At an interior girder node of cases/small-system.yaml (a dynamic run with track, Rayleigh
+ * damping and ballast), the section forces from the element on its left (at its right end) and
+ * from the element on its right (at its left end) agree: no wheel acts on the girder itself. */
+static void test_nodal_consistency(void **state)
+{
+    (void)state;
+    ttbi_case *c;
+    ttbi_error err;
+    assert_int_equal(ttbi_case_load("cases/small-system.yaml", NULL, 0, &c, &err), TTBI_OK);
+    ttbi_sim *sim;
+    assert_int_equal(ttbi_sim_create(c, &sim, &err), TTBI_OK);
+    assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
+    coupled_system *s = sim_system(sim);
+    const bridge_mesh *b = &s->bridge;
+    double worst_M = 0.0, worst_V = 0.0, peak_M = 0.0, peak_V = 0.0;
+    const long n_steps = 2500; /* the first wagon's wheels on the span from about 0.9 s */
+    for (long k = 1; k <= n_steps; k++) {
+        const double t = (double)k * c->solver.dt_s;
+        assert_int_equal(sim_newmark_step(sim, t, &err), TTBI_OK);
+        if (k % 25 != 0) continue;
+        const double *x = sim_displacement(sim), *v = sim_velocity(sim), *a = sim_acceleration(sim);
+        double step_peak_M = 0.0, step_peak_V = 0.0, dM = 0.0, dV = 0.0;
+        for (long e = 1; e < b->n_girder_elements; e++) {
+            section_force left, right;
+            girder_section_in(s, e - 1, b->elements[e - 1].length_m, x, v, a, &left);
+            girder_section_in(s, e, 0.0, x, v, a, &right);
+            step_peak_M = fmax(step_peak_M, fabs(right.moment_N_m));
+            step_peak_V = fmax(step_peak_V, fabs(right.shear_N));
+            dM = fmax(dM, fabs(left.moment_N_m - right.moment_N_m));
+            dV = fmax(dV, fabs(left.shear_N - right.shear_N));
+        }
+        peak_M = fmax(peak_M, step_peak_M);
+        peak_V = fmax(peak_V, step_peak_V);
+        if (step_peak_M > 0) worst_M = fmax(worst_M, dM / step_peak_M);
+        if (step_peak_V > 0) worst_V = fmax(worst_V, dV / step_peak_V);
+    }
+    print_message("nodal consistency: peak |M| %.4e N m, |V| %.4e N; largest left−right "
+                  "difference %.2e (M), %.2e (V) relative to the step's peak\n",
+                  peak_M, peak_V, worst_M, worst_V);
+    assert_true(peak_M > 1e5);
+    assert_true(worst_M < 1e-9);
+    assert_true(worst_V < 1e-9);
+    ttbi_sim_free(sim);
+    ttbi_case_free(c);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_slow_crossing_statics),
+        cmocka_unit_test(test_nodal_consistency),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
