@@ -122,11 +122,110 @@ static void test_nodal_consistency(void **state)
     ttbi_case_free(c);
 }
 
+/* The beam of cases/beam-moving-force.yaml with the given probe lines. */
+static ttbi_status beam_with_probes(const char *probes, ttbi_case **c, ttbi_error *err)
+{
+    char yaml[4096];
+    snprintf(yaml, sizeof yaml,
+             "name: sections\n"
+             "bridge:\n"
+             "  girder: {E_Pa: 2.87e9, density_kg_m3: 2303}\n"
+             "  spans_m: [25.0]\n"
+             "  sections:\n"
+             "    - {x_m: 0, area_m2: 1.0, inertia_m4: 2.9}\n"
+             "  element_length_m: 0.5\n"
+             "  supports:\n"
+             "    - {x_m: 0, fix: [u, v]}\n"
+             "    - {x_m: 25, fix: [v]}\n"
+             "train:\n"
+             "  vehicle_types:\n"
+             "    - {name: P, kind: moving_force, force_N: 56407.5}\n"
+             "  consist: [{type: P, count: 1}]\n"
+             "  speed_m_s: 27.78\n"
+             "  start_x_m: 0.0\n"
+             "solver:\n"
+             "  dt_s: 1.0e-3\n"
+             "  t_end_s: 0.9\n"
+             "outputs:\n"
+             "  probes:\n"
+             "%s",
+             probes);
+    return ttbi_case_load_buffer(yaml, strlen(yaml), "sections.yaml", NULL, 0, c, err);
+}
+
+/* The stress probe is N/A + M y/I of the moment probe at the same section, in Pa; the columns
+ * carry the units. */
+static void test_stress_probe(void **state)
+{
+    (void)state;
+    ttbi_case *c;
+    ttbi_error err;
+    assert_int_equal(beam_with_probes("    - {name: m, kind: bridge, x_m: 10.0, quantity: moment}\n"
+                                      "    - {name: s, kind: bridge, x_m: 10.0, quantity: stress, "
+                                      "y_m: -0.75}\n"
+                                      "    - {name: v, kind: bridge, x_m: 10.0, quantity: shear}\n"
+                                      "    - {name: n, kind: bridge, x_m: 10.0, quantity: axial}\n",
+                                      &c, &err),
+                     TTBI_OK);
+    ttbi_sim *sim;
+    assert_int_equal(ttbi_sim_create(c, &sim, &err), TTBI_OK);
+    assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
+    coupled_system *s = sim_system(sim);
+    probe p[4];
+    probes_init(p, &c->outputs, s, c->solver.dt_s);
+    assert_string_equal(p[0].column, "m_N_m");
+    assert_string_equal(p[1].column, "s_Pa");
+    assert_string_equal(p[2].column, "v_N");
+    assert_string_equal(p[3].column, "n_N");
+    double peak = 0.0;
+    for (long k = 1; k <= 500; k++) {
+        const double t = (double)k * c->solver.dt_s;
+        assert_int_equal(sim_newmark_step(sim, t, &err), TTBI_OK);
+        const double *x = sim_displacement(sim), *v = sim_velocity(sim), *a = sim_acceleration(sim);
+        double M = probe_sample(&p[0], s, x, v, a, t), sigma = probe_sample(&p[1], s, x, v, a, t);
+        assert_close(sigma, M * -0.75 / 2.9, 1e-12, 1e-9);
+        peak = fmax(peak, M);
+    }
+    assert_true(peak > 0.5 * 56407.5 * 25.0 / 4); /* the load passed x = 10 m: sagging */
+    assert_true(p[1].min < 0.0);                  /* compression above the centroid */
+    ttbi_sim_free(sim);
+    ttbi_case_free(c);
+}
+
+/* Bad section-force probes: located input errors. */
+static void expect_error(const char *probe_line, long line, const char *words)
+{
+    ttbi_case *c = NULL;
+    ttbi_error err;
+    assert_int_equal(beam_with_probes(probe_line, &c, &err), TTBI_ERR_INPUT);
+    char text[2048];
+    ttbi_error_format(&err, text, sizeof text);
+    print_message("%s\n", text);
+    assert_string_equal(err.file, "sections.yaml");
+    assert_int_equal(err.line, line);
+    assert_true(err.column > 0);
+    assert_non_null(strstr(err.message, words));
+    assert_null(c);
+}
+
+static void test_bad_section_probes(void **state)
+{
+    (void)state;
+    expect_error("    - {name: s, kind: bridge, x_m: 10.0, quantity: stress}\n", 22, "needs y_m");
+    expect_error("    - {name: d, kind: bridge, x_m: 10.0, quantity: displacement, y_m: 0.5}\n",
+                 22, "only with quantity stress");
+    expect_error("    - {name: m, kind: bridge, x_m: 26.0, quantity: moment}\n", 22, "26");
+    expect_error("    - {name: m, kind: car_body, wagon: 1, quantity: moment}\n", 22,
+                 "section force of the girder");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_slow_crossing_statics),
         cmocka_unit_test(test_nodal_consistency),
+        cmocka_unit_test(test_stress_probe),
+        cmocka_unit_test(test_bad_section_probes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

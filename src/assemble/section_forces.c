@@ -159,8 +159,8 @@ void girder_section_in(const coupled_system *s, long e, double x_local_m, const 
     /* the free body [0, x_local]: f[0..2] at ξ = 0, the distributed forces, the wheels */
     integrals d;
     integrate(&es, e, x, v, x_local_m, 0, &d);
-    out->axial_N = -(f[0] + d.p_u);
-    out->shear_N = -(f[1] + d.p + P_before);
+    out->axial_N = 0.0 - (f[0] + d.p_u); /* 0.0 −: no −0 where nothing acts */
+    out->shear_N = 0.0 - (f[1] + d.p + P_before);
     out->moment_N_m = f[2] - x_local_m * f[1] + d.moment + P_moment;
     const double t = x_local_m / l;
     out->area_m2 = es.be->area1_m2 + (es.be->area2_m2 - es.be->area1_m2) * t;

@@ -143,7 +143,12 @@ typedef enum {
     PROBE_BRIDGE = 0, PROBE_RAIL = 1, PROBE_CONTACT_FORCE = 2, PROBE_CAR_BODY = 3, PROBE_BOGIE = 4
 } case_probe_kind;
 
-typedef enum { QTY_DISPLACEMENT = 0, QTY_VELOCITY = 1, QTY_ACCELERATION = 2, QTY_FORCE = 3 } case_quantity;
+/* Bridge probes may also ask for the girder's section forces and the normal stress at a fibre
+ * (src/MODEL.md "Section forces"); QTY_FORCE is a contact force's (not a word of the schema). */
+typedef enum {
+    QTY_DISPLACEMENT = 0, QTY_VELOCITY = 1, QTY_ACCELERATION = 2, QTY_MOMENT = 3, QTY_SHEAR = 4,
+    QTY_AXIAL = 5, QTY_STRESS = 6, QTY_FORCE = 7
+} case_quantity;
 
 typedef struct {
     char name[CASE_NAME_MAX];
@@ -154,6 +159,7 @@ typedef struct {
     int wheel;                         /* contact_force: 1-based wheel of that vehicle, front first */
     int bogie;                         /* bogie: 1 front, 2 rear */
     double lowpass_Hz;                 /* 0: none */
+    double y_m;                        /* stress: fibre below the centroid (y > 0 down) */
 } case_probe;
 
 typedef struct {

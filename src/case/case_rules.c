@@ -167,8 +167,32 @@ static ttbi_status check_vehicle_probe(const map_read *m, const case_probe *p)
     return TTBI_OK;
 }
 
-/* A probe's quantity (the force for contact_force; a low-pass only on an acceleration) and its
- * place: on the girder, on the track, or a vehicle of the train. */
+static int is_section_quantity(case_quantity q)
+{
+    return q == QTY_MOMENT || q == QTY_SHEAR || q == QTY_AXIAL || q == QTY_STRESS;
+}
+
+/* A section force only on the girder (a bridge probe); y_m given exactly for a stress. */
+static ttbi_status check_section_probe(const map_read *m, const case_probe *p)
+{
+    char key_path[PATH_LEN];
+    int y = value_of(m->ld, m->map, "y_m");
+    if (is_section_quantity(p->quantity) && p->kind != PROBE_BRIDGE)
+        return fail(m->ld, value_of(m->ld, m->map, "quantity"), join(key_path, m->path, "quantity"),
+                    "%s is a section force of the girder; expected kind bridge, or a quantity "
+                    "displacement, velocity or acceleration", schema_quantity_word(p->quantity));
+    if (p->quantity == QTY_STRESS && y == 0)
+        return fail(m->ld, m->map, m->path, "a stress probe needs y_m; expected the fibre's "
+                    "distance below the girder's centroid in m (y_m > 0 below)");
+    if (p->quantity != QTY_STRESS && y != 0)
+        return fail(m->ld, y, join(key_path, m->path, "y_m"), "allowed only with quantity "
+                    "stress; this probe measures %s", schema_quantity_word(p->quantity));
+    return TTBI_OK;
+}
+
+/* A probe's quantity (the force for contact_force; a low-pass only on an acceleration; a
+ * section force only on the girder) and its place: on the girder, on the track, or a vehicle of
+ * the train. */
 ttbi_status validate_probe(const map_read *m)
 {
     case_probe *p = m->dest;
@@ -182,6 +206,7 @@ ttbi_status validate_probe(const map_read *m)
         return fail(m->ld, lowpass, join(key_path, m->path, "lowpass_Hz"), "allowed only with "
                     "quantity acceleration; this probe measures %s",
                     schema_quantity_word(p->quantity));
+    if (p->kind != PROBE_CONTACT_FORCE) TRY(check_section_probe(m, p));
     if (p->kind == PROBE_BRIDGE)
         return check_position(m->ld, m->map, m->path, "x_m", p->x_m, 0.0, L, "the girder");
     if (p->kind != PROBE_RAIL) return check_vehicle_probe(m, p);
@@ -213,6 +238,9 @@ ttbi_status read_reference_probe(const map_read *m, const field_spec *f)
 static const char *probe_unit(const case_probe *p)
 {
     if (p->kind == PROBE_CONTACT_FORCE) return "N";
+    if (p->quantity == QTY_MOMENT) return "N m";
+    if (p->quantity == QTY_SHEAR || p->quantity == QTY_AXIAL) return "N";
+    if (p->quantity == QTY_STRESS) return "Pa";
     return p->quantity == QTY_VELOCITY ? "m/s" : p->quantity == QTY_ACCELERATION ? "m/s^2" : "m";
 }
 

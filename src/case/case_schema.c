@@ -128,7 +128,7 @@ static const char *const probe_kinds[] = {"bridge", "rail", "contact_force", "ca
 static const char *const integrators[] = {"newmark", "ida", NULL};
 
 _Static_assert(PIER_JOINT_BEARING == 1 && DAMPING_VISCOUS == 2 && VEHICLE_MOVING_FORCE == 2 &&
-                   IRREG_FILE == 3 && PROBE_BOGIE == 4 && QTY_ACCELERATION == 2 &&
+                   IRREG_FILE == 3 && PROBE_BOGIE == 4 && QTY_STRESS == 6 &&
                    INTEGRATOR_IDA == 1,
                "the word lists above follow the enums of case.h");
 _Static_assert(sizeof(case_pier_joint) == sizeof(int) && sizeof(case_damping_kind) == sizeof(int) &&
@@ -391,7 +391,8 @@ static const map_spec solver_spec = VALIDATED_SPEC(solver_fields, validate_solve
 
 /* outputs */
 #define PROBE_QUANTITY CHOICE("quantity", REQUIRED, schema_quantities, \
-                              "displacement, velocity or acceleration", DEST(case_probe, quantity))
+                              "displacement, velocity, acceleration, or on the girder moment, " \
+                              "shear, axial or stress", DEST(case_probe, quantity))
 #define PROBE_LOWPASS NUMBER("lowpass_Hz", OPTIONAL, &R_NONNEG, 0, "Hz", "low-pass cut-off", \
                              DEST(case_probe, lowpass_Hz))
 #define PROBE_X NUMBER("x_m", REQUIRED, &R_ANY, 0, "m", "probe position", DEST(case_probe, x_m))
@@ -401,6 +402,11 @@ static const field_spec probe_fields[] = {
     UNIQUE_NAME("name", PROBE_NAME_CHARS, "probe name", DEST(case_probe, name)),
     CHOICE("kind", REQUIRED, probe_kinds, "bridge, rail, contact_force, car_body or bogie",
            DEST(case_probe, kind)),
+};
+static const field_spec bridge_probe_fields[] = {
+    PROBE_X, PROBE_QUANTITY, PROBE_LOWPASS,
+    NUMBER("y_m", OPTIONAL, &R_ANY, 0, "m", "stress: fibre distance below the centroid",
+           DEST(case_probe, y_m)),
 };
 static const field_spec position_probe_fields[] = {PROBE_X, PROBE_QUANTITY, PROBE_LOWPASS};
 static const field_spec contact_probe_fields[] = {
@@ -416,7 +422,7 @@ static const field_spec bogie_probe_fields[] = {
     PROBE_QUANTITY,
     PROBE_LOWPASS,
 };
-static const map_spec probe_kind_specs[] = {SPEC(position_probe_fields),
+static const map_spec probe_kind_specs[] = {SPEC(bridge_probe_fields),
                                             SPEC(position_probe_fields),
                                             SPEC(contact_probe_fields),
                                             SPEC(car_body_probe_fields),
@@ -465,7 +471,7 @@ static const field_spec reference_fields[] = {
             read_reference_probe),
     NUMBER("value", REQUIRED, &R_ANY, 0, "", "reference value of the probe's absolute maximum",
            DEST(case_reference, value)),
-    CHECKED("unit", V_TEXT, NULL, "the probe's unit: m, m/s, m/s^2 or N", read_reference_unit),
+    CHECKED("unit", V_TEXT, NULL, "the probe's unit: m, m/s, m/s^2, N, N m or Pa", read_reference_unit),
     TEXT("source", "where the value comes from", case_reference, source),
 };
 static const map_spec reference_spec = SPEC(reference_fields);

@@ -9,7 +9,8 @@
 #include <string.h>
 
 const char *const schema_vehicle_kinds[] = {"wagon", "sprung_mass", "moving_force", NULL};
-const char *const schema_quantities[] = {"displacement", "velocity", "acceleration", NULL};
+const char *const schema_quantities[] = {"displacement", "velocity", "acceleration", "moment",
+                                          "shear", "axial", "stress", NULL};
 
 const char *schema_unit_noun(const char *unit)
 {

@@ -5,8 +5,8 @@
  * fittable sections: not the solver's or the outputs' settings), and its bounds (given,
  * or half to twice that value); the case loaded once at the starting values (so every key and
  * value is validated before the first run); the record's columns or the peaks' probes found
- * among the case's probes, by name or history.csv column (name + "_" + unit, "m/s^2" → "m_s2");
- * each record column's scale, its standard deviation.
+ * among the case's probes, by name or history.csv column (name + "_" + unit, "m/s^2" → "m_s2",
+ * "N m" → "N_m"); each record column's scale, its standard deviation.
  */
 #include <math.h>
 #include <stdio.h>
@@ -109,12 +109,12 @@ static ttbi_status read_keys(const ttbi_calibration_spec *s, fit_problem *p, ttb
     return TTBI_OK;
 }
 
-/* Probe i's history.csv column: its name, '_', its unit with '/' → '_' and no '^'. */
+/* Probe i's history.csv column: its name, '_', its unit with '/' and ' ' → '_' and no '^'. */
 static void column_of(const ttbi_sim *sim, size_t i, char column[80])
 {
     size_t n = (size_t)snprintf(column, 80, "%s_", ttbi_sim_probe_name(sim, i));
     for (const char *u = ttbi_sim_probe_unit(sim, i); *u && n + 1 < 80; u++)
-        if (*u != '^') column[n++] = *u == '/' ? '_' : *u;
+        if (*u != '^') column[n++] = *u == '/' || *u == ' ' ? '_' : *u;
     column[n < 80 ? n : 79] = '\0';
 }
 

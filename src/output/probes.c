@@ -1,9 +1,13 @@
 /*
  * probes.c — evaluating the named outputs of a case on the state vectors and tracking their
  * extremes; the optional acceleration low-pass is the causal second-order Butterworth filter of
- * lowpass.c.
+ * lowpass.c.  The girder's section forces and the fibre stress σ = N/A + M y/I (y > 0 below the
+ * centroid, M > 0 sagging: tension at y > 0) come from section_forces.c (src/MODEL.md "Section
+ * forces").
  */
 #include "output/probes.h"
+
+#include "assemble/section_forces.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +19,10 @@ static const char *unit_of(const case_probe *p, const char **suffix)
     switch (p->quantity) {
     case QTY_VELOCITY: return *suffix = "m_s", "m/s";
     case QTY_ACCELERATION: return *suffix = "m_s2", "m/s^2";
+    case QTY_MOMENT: return *suffix = "N_m", "N m";
+    case QTY_SHEAR:
+    case QTY_AXIAL: return *suffix = "N", "N";
+    case QTY_STRESS: return *suffix = "Pa", "Pa";
     default: return *suffix = "m", "m";
     }
 }
@@ -46,10 +54,26 @@ void probes_init(probe *p, const case_outputs *out, const coupled_system *s, dou
     }
 }
 
+/* A section force or the stress of a bridge probe. */
+static double section_value(const case_probe *spec, const coupled_system *s, const double *x,
+                            const double *v, const double *a)
+{
+    section_force f;
+    girder_section_at(s, spec->x_m, x, v, a, &f);
+    switch (spec->quantity) {
+    case QTY_MOMENT: return f.moment_N_m;
+    case QTY_SHEAR: return f.shear_N;
+    case QTY_AXIAL: return f.axial_N;
+    default: return f.axial_N / f.area_m2 + f.moment_N_m * spec->y_m / f.inertia_m4;
+    }
+}
+
 static double raw_value(const probe *p, const coupled_system *s, const double *x, const double *v,
                         const double *a)
 {
     const case_probe *spec = p->spec;
+    if (spec->kind == PROBE_BRIDGE && spec->quantity >= QTY_MOMENT && spec->quantity <= QTY_STRESS)
+        return section_value(spec, s, x, v, a);
     const double *d = spec->quantity == QTY_VELOCITY ? v : spec->quantity == QTY_ACCELERATION ? a : x;
     switch (spec->kind) {
     case PROBE_BRIDGE: return system_girder_value(s, d, spec->x_m);

@@ -13,7 +13,7 @@
 typedef struct {
     const case_probe *spec;
     char column[CASE_NAME_MAX + 8]; /* name with the unit, e.g. "bridge_midspan_disp_m" */
-    const char *unit;               /* "m", "m/s", "m/s^2", "N", "rad" */
+    const char *unit;               /* "m", "m/s", "m/s^2", "N", "N m", "Pa" */
     long wheel;                     /* contact force: global wheel index */
     idx_t dof;                      /* car body / bogie: global DOF */
     lowpass filter;
