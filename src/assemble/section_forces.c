@@ -97,8 +97,16 @@ static void integrate(const element_state *es, long e, const double *x, const do
         if (!q_only) add_piece(es, NULL, x, v, 0.0, s_m, s_m, 0, out);
         return;
     }
-    for (long r = 0; r < s->track.n_elements; r++) {
-        const track_element *re = &s->track.elements[r];
+    const track_mesh *tm = &s->track;
+    long lo_r = 0, hi_r = tm->n_elements; /* the first rail element ending right of the node */
+    while (lo_r < hi_r) {
+        long mid = (lo_r + hi_r) / 2;
+        if (tm->elements[mid].x0_m + tm->elements[mid].length_m <= es->x0_m) lo_r = mid + 1;
+        else hi_r = mid;
+    }
+    const double x_end_m = es->x0_m + es->be->length_m;
+    for (long r = lo_r; r < tm->n_elements && tm->elements[r].x0_m < x_end_m; r++) {
+        const track_element *re = &tm->elements[r];
         if (re->girder_element != e) continue;
         double lo = re->x0_m - es->x0_m, hi = lo + re->length_m;
         add_piece(es, re, x, v, lo < 0.0 ? 0.0 : lo, hi > s_m ? s_m : hi, s_m, q_only, out);
