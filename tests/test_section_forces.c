@@ -122,10 +122,11 @@ static void test_nodal_consistency(void **state)
     ttbi_case_free(c);
 }
 
-/* The beam of cases/beam-moving-force.yaml with the given probe lines. */
+/* The beam of cases/beam-moving-force.yaml with the given probe lines (and more top-level
+ * text after them). */
 static ttbi_status beam_with_probes(const char *probes, ttbi_case **c, ttbi_error *err)
 {
-    char yaml[4096];
+    char yaml[8192];
     snprintf(yaml, sizeof yaml,
              "name: sections\n"
              "bridge:\n"
@@ -219,6 +220,49 @@ static void test_bad_section_probes(void **state)
                  "section force of the girder");
 }
 
+/* Bad fatigue blocks: located input errors (line 23 is the block's first key). */
+static void test_bad_fatigue(void **state)
+{
+    (void)state;
+    static const char probes[] =
+        "    - {name: s, kind: bridge, x_m: 10.0, quantity: stress, y_m: 0.5}\n"
+        "    - {name: m, kind: bridge, x_m: 10.0, quantity: moment}\n";
+    static const struct {
+        const char *block;
+        long line;
+        const char *words;
+    } bad[] = {
+        {"fatigue: {probes: [m], detail_category_MPa: 71}\n", 24, "quantity stress"},
+        {"fatigue: {probes: [x], detail_category_MPa: 71}\n", 24, "no probe named 'x'"},
+        {"fatigue: {probes: [s, s], detail_category_MPa: 71}\n", 24, "listed twice"},
+        {"fatigue: {probes: [], detail_category_MPa: 71}\n", 24, "non-empty list"},
+        {"fatigue: {probes: [s], detail_category_MPa: 0}\n", 24, "positive"},
+        {"fatigue: {probes: [s], detail_category_MPa: 71, m1: -3}\n", 24, "positive"},
+        {"fatigue: {probes: [s], detail_category_MPa: 71, gamma_Mf: 0.9}\n", 24, "0.9"},
+        {"fatigue: {probes: [s], detail_category_MPa: 71, N_D: 1e8, N_L: 1e8}\n", 24,
+         "not below N_L"},
+        {"fatigue: {probes: [s]}\n", 24, "detail_category_MPa"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char text[1024];
+        snprintf(text, sizeof text, "%s%s", probes, bad[i].block);
+        expect_error(text, bad[i].line, bad[i].words);
+    }
+    char good[1024];
+    ttbi_case *c;
+    ttbi_error err;
+    snprintf(good, sizeof good, "%sfatigue: {probes: [s], detail_category_MPa: 71, gamma_Mf: 1.35}\n",
+             probes);
+    assert_int_equal(beam_with_probes(good, &c, &err), TTBI_OK);
+    assert_int_equal(c->fatigue.present, 1);
+    assert_int_equal(c->fatigue.n_probes, 1);
+    assert_int_equal(c->fatigue.probes[0], 0);
+    assert_close(c->fatigue.gamma_Mf, 1.35, 0, 0);
+    assert_close(c->fatigue.m1, 3.0, 0, 0);
+    assert_close(c->fatigue.N_L, 1e8, 0, 0);
+    ttbi_case_free(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -226,6 +270,7 @@ int main(void)
         cmocka_unit_test(test_nodal_consistency),
         cmocka_unit_test(test_stress_probe),
         cmocka_unit_test(test_bad_section_probes),
+        cmocka_unit_test(test_bad_fatigue),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -200,6 +200,18 @@ typedef struct {
                                           shortest girder element */
 } case_checks;
 
+/* Fatigue of the girder at stress probes (src/MODEL.md "Fatigue"): the EN 1993-1-9 curve of the
+ * detail category, or a user curve (m1, m2, N_D, N_L), and the bins of cycles.csv. */
+typedef struct {
+    int present;
+    int probes[CASE_MAX_PROBES];       /* indices into outputs.probes, each a stress probe */
+    int n_probes;
+    double detail_category_MPa;        /* Δσ_C at 2·10⁶ cycles */
+    double gamma_Ff, gamma_Mf;
+    double m1, m2, N_D, N_L;
+    double range_bin_MPa, mean_bin_MPa; /* cycles.csv */
+} case_fatigue;
+
 struct ttbi_case {
     char name[CASE_NAME_MAX];
     char path[CASE_PATH_MAX];
@@ -212,6 +224,7 @@ struct ttbi_case {
     case_reference references[CASE_MAX_REFERENCES];
     int n_references;
     case_checks checks;
+    case_fatigue fatigue;
 };
 
 /* c zeroed, then the defaults of every optional key the loader stores for a case whose mappings

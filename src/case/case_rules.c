@@ -258,6 +258,61 @@ ttbi_status read_reference_unit(const map_read *m, const field_spec *f)
                 "'%s'; expected %s (values are in SI units)", given ? given : "", p->name, want);
 }
 
+/* The probes of the fatigue block: a non-empty list of names of stress probes, each once. */
+ttbi_status read_fatigue_probes(const map_read *m, const field_spec *f)
+{
+    const ttbi_case *c = m->top;
+    const case_outputs *o = &c->outputs;
+    case_fatigue *fa = m->dest;
+    char key_path[PATH_LEN], item[PATH_LEN], name[CASE_NAME_MAX];
+    int node = value_of(m->ld, m->map, f->key);
+    join(key_path, m->path, f->key);
+    if (type_of(m->ld, node) != YAML_SEQUENCE_NODE)
+        return fail_expected(m->ld, node, key_path, "a non-empty list of names of stress probes");
+    int n = yaml_tree_size(&m->ld->tree, node);
+    if (n == 0)
+        return fail(m->ld, node, key_path, "an empty list; expected a non-empty list of names of "
+                    "stress probes");
+    if (n > CASE_MAX_PROBES)
+        return fail(m->ld, node, key_path, "%d probes; expected at most %d", n, CASE_MAX_PROBES);
+    fa->n_probes = 0;
+    for (int i = 0; i < n; i++) {
+        int name_node = yaml_tree_item(&m->ld->tree, node, i);
+        item_path(item, key_path, i);
+        TRY(read_name(m->ld, name_node, item, f->name_chars, name));
+        int found = -1;
+        for (int k = 0; k < o->n_probes; k++)
+            if (strcmp(o->probes[k].name, name) == 0) found = k;
+        if (found < 0)
+            return fail(m->ld, name_node, item, "no probe named '%s'; expected the name of a "
+                        "stress probe of outputs.probes", name);
+        if (o->probes[found].quantity != QTY_STRESS)
+            return fail(m->ld, name_node, item, "probe '%s' measures %s; expected a probe of "
+                        "quantity stress", name, o->probes[found].kind == PROBE_CONTACT_FORCE
+                                                     ? "a contact force"
+                                                     : schema_quantity_word(o->probes[found].quantity));
+        for (int k = 0; k < fa->n_probes; k++)
+            if (fa->probes[k] == found)
+                return fail(m->ld, name_node, item, "probe '%s' is listed twice; expected each "
+                            "probe once", name);
+        fa->probes[fa->n_probes++] = found;
+    }
+    return TTBI_OK;
+}
+
+/* A user curve's N_D below its N_L. */
+ttbi_status validate_fatigue(const map_read *m)
+{
+    const case_fatigue *fa = m->dest;
+    char key_path[PATH_LEN];
+    if (fa->N_D < fa->N_L) return TTBI_OK;
+    int node = value_of(m->ld, m->map, "N_L");
+    const char *key = node != 0 ? "N_L" : "N_D";
+    if (node == 0) node = value_of(m->ld, m->map, "N_D");
+    return fail(m->ld, node, join(key_path, m->path, key), "N_D (%g) is not below N_L (%g); "
+                "expected N_D < N_L", fa->N_D, fa->N_L);
+}
+
 /* The bridge carries the case's name. */
 ttbi_status validate_case(const map_read *m)
 {

@@ -476,6 +476,33 @@ static const field_spec reference_fields[] = {
 };
 static const map_spec reference_spec = SPEC(reference_fields);
 
+/* fatigue */
+static const range R_PARTIAL_FACTOR = {1.0, HUGE_VAL, 0, 0, 0, 0}; /* >= 1 */
+static const range R_SN_SLOPE = {0.0, HUGE_VAL, 1, 0, 1.0, 20.0};
+static const range R_SN_CYCLES = {0.0, HUGE_VAL, 1, 0, 1e3, 1e12};
+static const field_spec fatigue_fields[] = {
+    CHECKED("probes", V_LIST, PROBE_NAME_CHARS, "names of stress probes", read_fatigue_probes),
+    NUMBER("detail_category_MPa", REQUIRED, &R_POSITIVE, 0, "MPa",
+           "detail category: the stress range at 2e6 cycles",
+           DEST(case_fatigue, detail_category_MPa)),
+    NUMBER("gamma_Ff", OPTIONAL, &R_PARTIAL_FACTOR, 1.0, "", "partial factor on the stress range",
+           DEST(case_fatigue, gamma_Ff)),
+    NUMBER("gamma_Mf", OPTIONAL, &R_PARTIAL_FACTOR, 1.0, "", "partial factor on the resistance",
+           DEST(case_fatigue, gamma_Mf)),
+    NUMBER("m1", OPTIONAL, &R_SN_SLOPE, 3.0, "", "slope above N_D", DEST(case_fatigue, m1)),
+    NUMBER("m2", OPTIONAL, &R_SN_SLOPE, 5.0, "", "slope between N_D and N_L",
+           DEST(case_fatigue, m2)),
+    NUMBER("N_D", OPTIONAL, &R_SN_CYCLES, 5e6, "", "cycles at the constant-amplitude limit",
+           DEST(case_fatigue, N_D)),
+    NUMBER("N_L", OPTIONAL, &R_SN_CYCLES, 1e8, "", "cycles at the cut-off limit",
+           DEST(case_fatigue, N_L)),
+    NUMBER("range_bin_MPa", OPTIONAL, &R_POSITIVE, 1.0, "MPa", "range bin width of cycles.csv",
+           DEST(case_fatigue, range_bin_MPa)),
+    NUMBER("mean_bin_MPa", OPTIONAL, &R_POSITIVE, 5.0, "MPa", "mean bin width of cycles.csv",
+           DEST(case_fatigue, mean_bin_MPa)),
+};
+static const map_spec fatigue_spec = VALIDATED_SPEC(fatigue_fields, validate_fatigue);
+
 /* the top level */
 static const field_spec case_fields[] = {
     NAME("name", NAME_CHARS, "case name", DEST(ttbi_case, name)),
@@ -489,5 +516,6 @@ static const field_spec case_fields[] = {
     LIST("reference", OPTIONAL, &reference_spec, "reference values of probes", ttbi_case,
          references, n_references, CASE_MAX_REFERENCES),
     MAP("checks", OPTIONAL, &checks_spec, "limits of the code checks", DEST(ttbi_case, checks)),
+    FLAGGED_MAP("fatigue", &fatigue_spec, "fatigue at stress probes", ttbi_case, fatigue),
 };
 const map_spec case_spec = VALIDATED_SPEC(case_fields, validate_case);
