@@ -737,6 +737,27 @@ TTBI_API ttbi_status ttbi_sn_cycles_to_failure(const ttbi_sn_curve *c, double ra
 TTBI_API ttbi_status ttbi_miner_damage(const ttbi_sn_curve *c, const ttbi_cycle *cycles,
                                        size_t n, double *damage, ttbi_error *err);
 
+/* The fatigue of one stress probe of the case's fatigue block, after a complete ttbi_sim_run:
+ * the rainflow cycles of the probe's history (its values at the output steps; the residue as
+ * half cycles), the largest range and the Palmgren–Miner damage of the passage on the block's
+ * curve (as ttbi_rainflow and ttbi_miner_damage give them on that history).  Growable. */
+typedef struct {
+    size_t size;            /* sizeof(ttbi_fatigue_result), set by the caller */
+    const char *probe;      /* the probe's name (owned by sim) */
+    size_t n_cycles;        /* cycles counted, full and half */
+    double full_cycles, half_cycles;
+    double max_range_Pa;
+    double damage;
+    ttbi_sn_curve curve;    /* the block's curve, Δσ_C in Pa */
+} ttbi_fatigue_result;
+
+/* The number of fatigue probes (0 for a NULL sim, a case without a fatigue block, and before a
+ * complete run); probe i's result.
+ * Errors: TTBI_ERR_INPUT (NULL sim or out, i >= the count, a wrong out->size). */
+TTBI_API size_t ttbi_sim_fatigue_count(const ttbi_sim *sim);
+TTBI_API ttbi_status ttbi_sim_fatigue_result(const ttbi_sim *sim, size_t i,
+                                             ttbi_fatigue_result *out, ttbi_error *err);
+
 #ifdef __cplusplus
 }
 #endif

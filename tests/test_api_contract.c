@@ -303,6 +303,20 @@ static void null_sim_check_result(void)
                        "ttbi_sim_check_result: out is NULL");
 }
 
+static void null_sim_fatigue_count(void)
+{
+    assert_int_equal(ttbi_sim_fatigue_count(NULL), 0);
+}
+
+static void null_sim_fatigue_result(void)
+{
+    ttbi_fatigue_result r = {.size = sizeof r};
+    EXPECT_INPUT_ERROR(ttbi_sim_fatigue_result(NULL, 0, &r, &err),
+                       "ttbi_sim_fatigue_result: sim is NULL");
+    EXPECT_INPUT_ERROR(ttbi_sim_fatigue_result(the_sim, 0, NULL, &err),
+                       "ttbi_sim_fatigue_result: out is NULL");
+}
+
 static void null_sim_span_count(void)
 {
     assert_int_equal(ttbi_sim_span_count(NULL), 0);
@@ -591,6 +605,8 @@ static const struct {
     {"ttbi_sn_curve_en1993", null_sn_curve_en1993},
     {"ttbi_sn_cycles_to_failure", null_sn_cycles_to_failure},
     {"ttbi_miner_damage", null_miner_damage},
+    {"ttbi_sim_fatigue_count", null_sim_fatigue_count},
+    {"ttbi_sim_fatigue_result", null_sim_fatigue_result},
 };
 enum { N_CONTRACT = sizeof contract / sizeof *contract };
 
@@ -682,6 +698,10 @@ static void test_index_beyond_the_count(void **state)
     assert_int_equal(n_spans, 1);
     expect_index_error(ttbi_sim_span_result(the_sim, n_spans, &sr, &err), &err,
                        "ttbi_sim_span_result", n_spans, n_spans);
+    ttbi_fatigue_result fr = {.size = sizeof fr};
+    assert_int_equal(ttbi_sim_fatigue_count(the_sim), 0); /* the case has no fatigue block */
+    expect_index_error(ttbi_sim_fatigue_result(the_sim, 0, &fr, &err), &err,
+                       "ttbi_sim_fatigue_result", 0, 0);
     double values[8];
     assert_int_equal(ttbi_sim_probe_values(the_sim, values, n + 1, &err), TTBI_ERR_INPUT);
     assert_string_equal(err.message, "ttbi_sim_probe_values: n is 7; sim has 6 probes");

@@ -13,6 +13,7 @@
 
 #include "assert_close.h"
 #include "case_builders.h"
+#include "scratch_dir.h"
 #include "assemble/section_forces.h"
 #include "output/probes.h"
 #include "solve/simulation.h"
@@ -263,6 +264,98 @@ static void test_bad_fatigue(void **state)
     ttbi_case_free(c);
 }
 
+/* The stress history of a run, as its observer sees the output steps. */
+typedef struct {
+    double *x;
+    size_t n, cap;
+} history;
+
+static int keep_stress(void *user, double t_s, const double *values, size_t n_values)
+{
+    (void)t_s;
+    history *h = user;
+    if (h->n == h->cap) {
+        h->cap = h->cap ? 2 * h->cap : 1024;
+        h->x = realloc(h->x, h->cap * sizeof *h->x);
+        assert_non_null(h->x);
+    }
+    h->x[h->n++] = values[n_values - 1];
+    return 0;
+}
+
+/* A fatigue block in a run: the cycles and the damage of the stress probe's history are those
+ * of ttbi_rainflow and ttbi_miner_damage on that history; the largest range is the history's
+ * max − min (one passage); the damage is at least that of its largest half cycle; cycles.csv's
+ * counts add up to the cycles counted. */
+static void test_fatigue_in_a_run(void **state)
+{
+    (void)state;
+    ttbi_case *c;
+    ttbi_error err;
+    /* y_m 800 m: a fibre far out, so that the stress ranges (~100 MPa) lie on the curve */
+    assert_int_equal(beam_with_probes("    - {name: s, kind: bridge, x_m: 12.5, quantity: stress, "
+                                      "y_m: 800}\n"
+                                      "fatigue: {probes: [s], detail_category_MPa: 71, "
+                                      "gamma_Mf: 1.35, range_bin_MPa: 2, mean_bin_MPa: 10}\n",
+                                      &c, &err),
+                     TTBI_OK);
+    ttbi_sim *sim;
+    assert_int_equal(ttbi_sim_create(c, &sim, &err), TTBI_OK);
+    history h = {0};
+    assert_int_equal(ttbi_sim_set_observer(sim, keep_stress, &h, &err), TTBI_OK);
+    assert_int_equal(ttbi_sim_run(sim, scratch_dir(), NULL, 0, NULL, NULL, &err), TTBI_OK);
+    assert_int_equal(ttbi_sim_fatigue_count(sim), 1);
+    ttbi_fatigue_result r = {.size = sizeof r};
+    assert_int_equal(ttbi_sim_fatigue_result(sim, 0, &r, &err), TTBI_OK);
+    assert_string_equal(r.probe, "s");
+
+    size_t n_cycles;
+    assert_int_equal(ttbi_rainflow(h.x, h.n, 0, NULL, 0, &n_cycles, &err), TTBI_OK);
+    ttbi_cycle *cycles = malloc(n_cycles * sizeof *cycles);
+    assert_int_equal(ttbi_rainflow(h.x, h.n, 0, cycles, n_cycles, &n_cycles, &err), TTBI_OK);
+    ttbi_sn_curve curve;
+    assert_int_equal(ttbi_sn_curve_en1993(71, 1.0, 1.35, &curve, &err), TTBI_OK);
+    double damage, lo = INFINITY, hi = -INFINITY;
+    assert_int_equal(ttbi_miner_damage(&curve, cycles, n_cycles, &damage, &err), TTBI_OK);
+    for (size_t i = 0; i < h.n; i++) {
+        lo = fmin(lo, h.x[i]);
+        hi = fmax(hi, h.x[i]);
+    }
+    double N_max;
+    assert_int_equal(ttbi_sn_cycles_to_failure(&curve, hi - lo, &N_max, &err), TTBI_OK);
+    print_message("fatigue: %zu cycles (%.0f full, %.0f half), max range %.4f MPa, damage %.6e "
+                  "(largest half cycle alone %.6e)\n", r.n_cycles, r.full_cycles, r.half_cycles,
+                  r.max_range_Pa / 1e6, r.damage, 0.5 / N_max);
+    assert_int_equal(r.n_cycles, n_cycles);
+    assert_close(r.full_cycles + r.half_cycles, (double)n_cycles, 0, 0);
+    assert_close(r.max_range_Pa, hi - lo, 1e-12, 0);
+    assert_true(hi - lo > 80e6);
+    assert_close(r.damage, damage, 1e-12, 0);
+    assert_true(r.damage >= 0.5 / N_max * (1 - 1e-12));
+    assert_close(r.curve.gamma_Mf, 1.35, 0, 0);
+
+    char path[1024], line[256];
+    snprintf(path, sizeof path, "%s/cycles.csv", scratch_dir());
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_string_equal(line, "probe,range_lo_MPa,range_hi_MPa,mean_lo_MPa,mean_hi_MPa,count\n");
+    double total = 0.0;
+    while (fgets(line, sizeof line, f) != NULL) {
+        double r_lo, r_hi, m_lo, m_hi, count;
+        assert_int_equal(sscanf(line, "s,%lf,%lf,%lf,%lf,%lf", &r_lo, &r_hi, &m_lo, &m_hi, &count), 5);
+        assert_close(r_hi - r_lo, 2.0, 1e-9, 0);
+        assert_close(m_hi - m_lo, 10.0, 1e-9, 0);
+        total += count;
+    }
+    fclose(f);
+    assert_close(total, r.full_cycles + 0.5 * r.half_cycles, 1e-12, 0);
+    free(cycles);
+    free(h.x);
+    ttbi_sim_free(sim);
+    ttbi_case_free(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -271,6 +364,7 @@ int main(void)
         cmocka_unit_test(test_stress_probe),
         cmocka_unit_test(test_bad_section_probes),
         cmocka_unit_test(test_bad_fatigue),
+        cmocka_unit_test(test_fatigue_in_a_run),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return cmocka_run_group_tests(tests, scratch_dir_create, scratch_dir_remove);
 }

@@ -70,4 +70,5 @@ API_WHOLE_AT_0_3_0(ttbi_span_result);
 API_WHOLE_AT_0_3_0(ttbi_deck_filter);
 API_WHOLE_AT_0_3_0(ttbi_calibration_spec);
 API_WHOLE_AT_0_3_0(ttbi_calibration_result);
+API_WHOLE_AT_0_3_0(ttbi_fatigue_result);
 #endif

@@ -27,6 +27,7 @@
 #define API_MIN_ttbi_deck_filter API_SIZE_THROUGH(ttbi_deck_filter, modes_skipped)
 #define API_MIN_ttbi_calibration_spec API_SIZE_THROUGH(ttbi_calibration_spec, user)
 #define API_MIN_ttbi_calibration_result API_SIZE_THROUGH(ttbi_calibration_result, fit_quality_ok)
+#define API_MIN_ttbi_fatigue_result API_SIZE_THROUGH(ttbi_fatigue_result, curve)
 
 /* TTBI_ERR_INPUT with "FUNCTION: NAME is NULL" when p is NULL, else TTBI_OK. */
 ttbi_status api_require(const void *p, const char *function, const char *name, ttbi_error *err);

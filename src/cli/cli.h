@@ -17,6 +17,8 @@ void cli_report_run(const ttbi_sim *sim);
 /* The deck filter, the dynamic amplification per span and the code checks of a run
  * (cli_report_checks.c). */
 void cli_report_checks(const ttbi_sim *sim);
+/* The fatigue of the case's stress probes after a complete run (nothing without a block). */
+void cli_report_fatigue(const ttbi_sim *sim);
 /* The size estimate of `ttbi check` beside the limits; the resolution warnings of a case. */
 void cli_report_estimate(const ttbi_estimate *e, const ttbi_limits *limits);
 void cli_report_warnings(const ttbi_sim *sim);

@@ -103,6 +103,7 @@ void cli_report_run(const ttbi_sim *sim)
         report_references(sim);
     }
     cli_report_checks(sim);
+    cli_report_fatigue(sim);
 }
 
 static void report_references(const ttbi_sim *sim)

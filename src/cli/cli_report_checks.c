@@ -1,7 +1,8 @@
 /*
  * cli_report_checks.c — the part of the run report on the code checks: the EN 1990 A2.4.4.2.1 filter
  * frequency of the deck acceleration, the dynamic amplification of each span and the code
- * checks, each with its limit, margin, where and when, and the limit's source.
+ * checks, each with its limit, margin, where and when, and the limit's source; the fatigue of
+ * the stress probes of the case's fatigue block.
  */
 #include <math.h>
 #include <stdio.h>
@@ -64,5 +65,25 @@ void cli_report_checks(const ttbi_sim *sim)
         number_or_dash(t, sizeof t, "%.3f", c.t_s);
         printf("  %-22s %-6s %11.4g %11.4g %8s %-5s %9s %10s  %s; %s\n", c.name, c.unit, c.value,
                c.limit, margin, c.pass ? "yes" : "NO", x, t, c.where, c.source);
+    }
+}
+
+/* The fatigue block's probes: cycles, largest range, Miner damage of the passage. */
+void cli_report_fatigue(const ttbi_sim *sim)
+{
+    size_t n = ttbi_sim_fatigue_count(sim);
+    if (n == 0) return;
+    ttbi_fatigue_result r = {.size = sizeof r};
+    if (ttbi_sim_fatigue_result(sim, 0, &r, NULL) != TTBI_OK) return;
+    printf("fatigue (rainflow, residue as half cycles; EN 1993-1-9 S-N curve: detail category "
+           "%g MPa, m1 %g, m2 %g, N_D %g, N_L %g, gamma_Ff %g, gamma_Mf %g)\n",
+           r.curve.delta_sigma_C_Pa / 1e6, r.curve.m1, r.curve.m2, r.curve.N_D, r.curve.N_L,
+           r.curve.gamma_Ff, r.curve.gamma_Mf);
+    printf("  %-28s %8s %8s %8s %16s %16s\n", "probe", "cycles", "full", "half",
+           "max range (MPa)", "damage");
+    for (size_t i = 0; i < n; i++) {
+        if (ttbi_sim_fatigue_result(sim, i, &r, NULL) != TTBI_OK) continue;
+        printf("  %-28s %8zu %8.0f %8.0f %16.6g %16.6e\n", r.probe, r.n_cycles, r.full_cycles,
+               r.half_cycles, r.max_range_Pa / 1e6, r.damage);
     }
 }

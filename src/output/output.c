@@ -112,7 +112,8 @@ void output_remove_previous(const char *dir)
 {
     static const char *const names[] = {"history.csv",          "summary.yaml",
                                         "irregularity.csv",     "irregularity_psd.csv",
-                                        "envelope.csv",         "wheel_envelope.csv"};
+                                        "envelope.csv",         "wheel_envelope.csv",
+                                        "cycles.csv"};
     for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
         char path[1200];
         if (snprintf(path, sizeof path, "%s/%s", dir, names[i]) < (int)sizeof path) remove(path);
@@ -141,5 +142,6 @@ ttbi_status summary_write(const char *dir, const summary_content *s, ttbi_error 
     write_probes(f, s->probes, s->n_probes);
     write_references(f, s);
     if (s->checks != NULL) checks_write_yaml(f, s->checks);
+    if (s->fatigue != NULL) fatigue_run_write_yaml(f, s->fatigue, s->probes);
     return safe_file_commit(&o, err);
 }

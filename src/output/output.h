@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "output/checks.h"
+#include "output/fatigue_run.h"
 #include "output/probes.h"
 
 void history_write_header(FILE *f, const probe *p, int n_probes);
@@ -31,6 +32,7 @@ typedef struct {
     const case_reference *references;
     int n_references;
     const checks_results *checks; /* NULL: none (a stopped run) */
+    const fatigue_run *fatigue;   /* NULL or not finished: none */
 } summary_content;
 
 /* DIR/irregularity.csv and, for a PSD sample, DIR/irregularity_psd.csv (irregularity_output.c):
@@ -40,8 +42,8 @@ ttbi_status irregularity_write_files(const ttbi_case *c, const irregularity *irr
 
 ttbi_status summary_write(const char *dir, const summary_content *s, ttbi_error *err);
 
-/* Remove the files an earlier run left in dir (history, summary, irregularity and envelope
- * files; those missing are no matter).  A run does this, holding dir's lock, before it writes,
+/* Remove the files an earlier run left in dir (history, summary, irregularity, envelope and
+ * cycles files; those missing are no matter).  A run does this, holding dir's lock, before it writes,
  * so no file of another run stays beside its own (a sine irregularity writes no PSD file, a run
  * without checks no envelope). */
 void output_remove_previous(const char *dir);

@@ -28,6 +28,7 @@ ttbi_status sim_sample(ttbi_sim *sim, double t_s, const double *x, const double 
     for (int i = 0; i < n; i++)
         sim->values[i] = probe_sample(&sim->probes[i], &sim->sys, x, v, a, t_s);
     sim_checks_sample(&sim->checks, &sim->sys, x, a, t_s);
+    TRY(fatigue_run_sample(&sim->fatigue, sim->values, err));
     sim->sampled = 1;
     if (history != NULL) history_write_row(history, t_s, sim->values, n);
     sim->stats.time_output_s += clock_monotonic_s() - t0;
@@ -45,6 +46,7 @@ static ttbi_status write_outputs(ttbi_sim *sim, const char *dir, safe_file *hist
     TRY(safe_file_commit(history, err));
     TRY(irregularity_write_files(&sim->c, sim->sys.irr, &sim->sys.track, dir, err));
     if (sim->checks.finished) TRY(sim_checks_write(&sim->checks, &sim->sys, dir, err));
+    TRY(fatigue_run_write_cycles(&sim->fatigue, sim->probes, dir, err));
     return summary_write(dir, sc, err);
 }
 
@@ -72,7 +74,8 @@ ttbi_status sim_finish_outputs(ttbi_sim *sim, const char *dir, safe_file *histor
                           .dt_s = sim->c.solver.dt_s, .t_end_s = sim->sys.t_end_s,
                           .output_every = sim->c.outputs.every,
                           .references = sim->c.references, .n_references = sim->c.n_references,
-                          .checks = sim->checks.finished ? &sim->checks.results : NULL};
+                          .checks = sim->checks.finished ? &sim->checks.results : NULL,
+                          .fatigue = &sim->fatigue};
     ttbi_status out = write_outputs(sim, dir, history, &sc, e);
     if (out != TTBI_OK && status != TTBI_OK) /* both: the run's message, then the file's */
         snprintf(err->message + strlen(err->message), sizeof err->message - strlen(err->message),

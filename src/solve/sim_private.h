@@ -12,6 +12,7 @@
 #include "assemble/system.h"
 #include "base/safe_file.h"
 #include "model/resolution.h"
+#include "output/fatigue_run.h"
 #include "output/probes.h"
 #include "solve/klu_solver.h"
 #include "solve/newmark.h"
@@ -39,6 +40,7 @@ struct ttbi_sim {
     char warnings[RESOLUTION_MAX_WARNINGS][RESOLUTION_WARNING_LEN];
     int n_warnings;
     sim_checks checks; /* envelopes, dynamic amplification, code checks */
+    fatigue_run fatigue; /* the case's fatigue block: the stress probes' turning points, cycles */
 };
 
 /* sim_step.c (sim_static_equilibrium and sim_newmark_step: simulation.h) */

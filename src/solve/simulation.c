@@ -41,6 +41,7 @@ static void reset_results(ttbi_sim *sim)
     memset(&sim->stats, 0, sizeof sim->stats);
     probes_init(sim->probes, &c->outputs, &sim->sys, c->solver.dt_s * c->outputs.every);
     sim_checks_reset(&sim->checks);
+    fatigue_run_reset(&sim->fatigue, &c->fatigue);
     model_stats(sim);
     sim->stats.min_rcond = INFINITY;
     sim->stats.integrator = c->solver.integrator == INTEGRATOR_IDA ? "ida" : "newmark";
@@ -91,6 +92,7 @@ void ttbi_sim_free(ttbi_sim *sim)
     system_free(&sim->sys);
     klu_solver_free(&sim->klu);
     sim_checks_free(&sim->checks);
+    fatigue_run_free(&sim->fatigue);
     free(sim->x);
     free(sim->v);
     free(sim->a);
@@ -185,6 +187,7 @@ static ttbi_status run(ttbi_sim *sim, const char *dir, const char *const *overri
     sim_solver_stats(sim);
     sim->stats.wall_time_s = clock_monotonic_s() - t_start;
     if (status == TTBI_OK) status = sim_checks_finish(&sim->checks, &sim->c, &sim->sys, err);
+    if (status == TTBI_OK) status = fatigue_run_finish(&sim->fatigue, err);
     return sim_finish_outputs(sim, dir, &history, status, overrides_used, n_overrides, err);
 }
 
