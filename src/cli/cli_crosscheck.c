@@ -41,12 +41,12 @@ static void history_free(history *h)
     memset(h, 0, sizeof *h);
 }
 
-/* "deck_acc" in "m/s^2" → "deck_acc_m_s2", as history.csv names it. */
+/* "deck_acc" in "m/s^2" → "deck_acc_m_s2" ("N m" → "N_m"), as history.csv names it. */
 static void column_name(const char *probe, const char *unit, char *out, size_t size)
 {
     size_t k = (size_t)snprintf(out, size, "%s_", probe);
     for (const char *u = unit; *u && k + 1 < size; u++)
-        if (*u != '^') out[k++] = *u == '/' ? '_' : *u;
+        if (*u != '^') out[k++] = *u == '/' || *u == ' ' ? '_' : *u;
     out[k < size ? k : size - 1] = '\0';
 }
 
