@@ -56,8 +56,27 @@ static void ref_moving_force_mode_on(double t, double F, double omega, double Om
     *qd = F * Omega / (omega + Omega) * sin(S * t) * sc;
 }
 
+/* Σ_j c_j q_j(t) sin(jπx/L) of the moving force's modes, c_j = 1 (the deflection) or, with
+ * moment set, EI (jπ/L)² (the sagging moment −EI w'' of each mode). */
+static double moving_force_series(double x_m, double t_s, double L_m, double EI_N_m2,
+                                  double m_kg_m, double P_N, double v_m_s, int n_modes,
+                                  int moment);
+
 double ref_moving_force_deflection_m(double x_m, double t_s, double L_m, double EI_N_m2,
                                      double m_kg_m, double P_N, double v_m_s, int n_modes)
+{
+    return moving_force_series(x_m, t_s, L_m, EI_N_m2, m_kg_m, P_N, v_m_s, n_modes, 0);
+}
+
+double ref_moving_force_moment_N_m(double x_m, double t_s, double L_m, double EI_N_m2,
+                                   double m_kg_m, double P_N, double v_m_s, int n_modes)
+{
+    return moving_force_series(x_m, t_s, L_m, EI_N_m2, m_kg_m, P_N, v_m_s, n_modes, 1);
+}
+
+static double moving_force_series(double x_m, double t_s, double L_m, double EI_N_m2,
+                                  double m_kg_m, double P_N, double v_m_s, int n_modes,
+                                  int moment)
 {
     if (n_modes < 1 || !(L_m > 0.0) || !(EI_N_m2 > 0.0) || !(m_kg_m > 0.0) || !(v_m_s > 0.0) ||
         !(x_m >= 0.0 && x_m <= L_m) || isnan(t_s) || isnan(P_N))
@@ -80,6 +99,8 @@ double ref_moving_force_deflection_m(double x_m, double t_s, double L_m, double 
             /* free vibration: q = q(τ) cos ω(t−τ) + q'(τ)/ω sin ω(t−τ) */
             q = q0 * cos(omega * s) + qd0 / omega * sin(omega * s);
         }
+        double k = (double)j * ref_pi / L_m;
+        if (moment) q *= EI_N_m2 * k * k;
         w += q * sin((double)j * ref_pi * x_m / L_m); /* w = Σ q_j sin(jπx/L) */
     }
     return w;

@@ -79,6 +79,10 @@ double ref_ss_beam_static_point_load_m(double x_m, double a_m, double L_m, doubl
  * NAN if x is outside [0, L], n_modes < 1 or L, EI, m, v are not > 0. */
 double ref_moving_force_deflection_m(double x_m, double t_s, double L_m, double EI_N_m2,
                                      double m_kg_m, double P_N, double v_m_s, int n_modes);
+/* The same series for the sagging bending moment M = −EI w'' = Σ EI (jπ/L)² q_j sin(jπx/L)
+ * [N m]; it converges as 1/n_modes under the load (a kink of the static moment there). */
+double ref_moving_force_moment_N_m(double x_m, double t_s, double L_m, double EI_N_m2,
+                                   double m_kg_m, double P_N, double v_m_s, int n_modes);
 
 /* Peak of |w(x, t)| of ref_moving_force_deflection_m over 0 ≤ t ≤ t_end_s: a scan at step
  * scan_dt_s (> 0) refined by golden-section search around the best sample to ~1e-12·t_end.

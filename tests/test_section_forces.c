@@ -1,7 +1,8 @@
 /*
  * test_section_forces.c — the girder's section forces (src/MODEL.md "Section forces"): a force
  * crossing a simply supported beam slowly against the statics of the beam (P L / 4, the
- * reactions, the influence line of the mid-span moment, the fibre stress M y / I); the moment,
+ * reactions, the influence line of the mid-span moment, the fibre stress M y / I), and fast
+ * against Frýba's modal series of the moment (tests/reference_beam.c); the moment,
  * shear and axial force at a girder node from the elements on either side of it in a dynamic run
  * with track, where the element's inertia, damping and the ballast's pressure all take part;
  * and the case keys of the section-force probes (y_m) with their located errors.
@@ -16,6 +17,7 @@
 #include "scratch_dir.h"
 #include "assemble/section_forces.h"
 #include "output/probes.h"
+#include "reference_beam.h"
 #include "solve/simulation.h"
 
 static const double L = 25.0, E = 2.87e9, I = 2.9, m = 2303.0, P = 56407.5;
@@ -74,6 +76,52 @@ static void test_slow_crossing_statics(void **state)
     assert_true(right_err < 1e-3 * P);
     assert_close(-end_shear, P, 1e-3, 0);
     assert_true(stress_err < 1e-9 * M_ref * 1.25 / I);
+    ttbi_sim_free(sim);
+}
+
+/* The force of cases/beam-moving-force.yaml crossing at 27.78 m/s: the mid-span moment history
+ * against Frýba's modal series of the moment (2000 modes; its truncation error under the load is
+ * ~1e-4 of P L/4), a dynamic response whose peak is 5 % below the static P L/4. */
+static void test_dynamic_moment_fryba(void **state)
+{
+    (void)state;
+    const double v = 27.78, dt = 1e-3;
+    ttbi_case c;
+    tc_defaults(&c);
+    tc_continuous_beam(&c, &L, 1, E, I, m, 0.5);
+    c.train.speed_m_s = v;
+    c.train.start_x_m = 0.0;
+    c.solver.dt_s = dt;
+    c.solver.t_end_s = L / v;
+    case_vehicle_type force = {.kind = VEHICLE_MOVING_FORCE, .force_N = P};
+    tc_add_vehicles(&c, &force, 1);
+    ttbi_sim *sim;
+    ttbi_error err;
+    assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
+    assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
+    coupled_system *s = sim_system(sim);
+    double sum_sq = 0.0, peak = 0.0, peak_ref = 0.0;
+    long n = 0;
+    for (long k = 1; k <= s->n_steps; k++) {
+        const double t = (double)k * dt;
+        assert_int_equal(sim_newmark_step(sim, t, &err), TTBI_OK);
+        section_force mid;
+        girder_section_at(s, L / 2, sim_displacement(sim), sim_velocity(sim),
+                          sim_acceleration(sim), &mid);
+        const double ref = ref_moving_force_moment_N_m(L / 2, t, L, E * I, m, P, v, 2000);
+        sum_sq += (mid.moment_N_m - ref) * (mid.moment_N_m - ref);
+        peak = fmax(peak, mid.moment_N_m);
+        peak_ref = fmax(peak_ref, ref);
+        n++;
+    }
+    const double rms = sqrt(sum_sq / (double)n);
+    print_message("moving force at %.2f m/s: mid-span moment peak %.6e N m, series %.6e N m "
+                  "(%.3f %%); RMS difference %.3f %% of the peak; P L/4 = %.6e\n", v, peak,
+                  peak_ref, 100 * (peak - peak_ref) / peak_ref, 100 * rms / peak_ref,
+                  P * L / 4);
+    assert_close(peak, peak_ref, 5e-3, 0);
+    assert_true(rms < 5e-3 * peak_ref);
+    assert_true(peak_ref < 0.97 * P * L / 4); /* dynamic, not the statics of the slow test */
     ttbi_sim_free(sim);
 }
 
@@ -360,6 +408,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_slow_crossing_statics),
+        cmocka_unit_test(test_dynamic_moment_fryba),
         cmocka_unit_test(test_nodal_consistency),
         cmocka_unit_test(test_stress_probe),
         cmocka_unit_test(test_bad_section_probes),
