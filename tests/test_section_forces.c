@@ -44,13 +44,22 @@ static void test_slow_crossing_statics(void **state)
     coupled_system *s = sim_system(sim);
     const double M_ref = P * L / 4;
     double peak = 0.0, line_err = 0.0, shear_err = 0.0, right_err = 0.0, stress_err = 0.0;
-    double end_shear = 0.0;
+    double end_shear = 0.0, inner_M_err = 0.0, inner_V_err = 0.0;
+    const double xi = 7.3; /* inside an element: the wheel passes through its element too */
     for (long k = 1; k <= s->n_steps; k++) {
         const double t = (double)k * dt, xl = v * t;
         assert_int_equal(sim_newmark_step(sim, t, &err), TTBI_OK);
         const double *x = sim_displacement(sim), *vel = sim_velocity(sim), *a = sim_acceleration(sim);
-        section_force mid, left, right;
+        section_force mid, left, right, inner;
         girder_section_at(s, L / 2, x, vel, a, &mid);
+        girder_section_at(s, xi, x, vel, a, &inner);
+        /* the influence lines at xi: M = P (L − x_P) xi / L behind the load, P x_P (L − xi) / L
+         * ahead of it; V = R_A = P (L − x_P)/L, or R_A − P once the load has passed xi */
+        const double RA = P * (L - xl) / L;
+        const double M_inner = xl >= xi ? RA * xi : P * xl * (L - xi) / L;
+        const double V_inner = xl > xi ? RA : RA - P;
+        inner_M_err = fmax(inner_M_err, fabs(inner.moment_N_m - M_inner));
+        if (fabs(xl - xi) > 1e-6) inner_V_err = fmax(inner_V_err, fabs(inner.shear_N - V_inner));
         girder_section_at(s, 0.0, x, vel, a, &left);
         girder_section_at(s, L, x, vel, a, &right);
         peak = fmax(peak, mid.moment_N_m);
@@ -64,6 +73,11 @@ static void test_slow_crossing_statics(void **state)
         stress_err = fmax(stress_err, fabs(sigma - mid.moment_N_m * y / I));
         assert_true(fabs(mid.axial_N) < 1e-6 * P);
     }
+    print_message("slow crossing, x = %.1f m inside an element: moment influence line within "
+                  "%.4f %% of P L/4, shear within %.4f %% of P\n", xi, 100 * inner_M_err / M_ref,
+                  100 * inner_V_err / P);
+    assert_true(inner_M_err < 1e-3 * M_ref);
+    assert_true(inner_V_err < 1e-3 * P);
     print_message("slow crossing: peak M %.6e N m (P L/4 %.6e, %.4f %%); influence line max error "
                   "%.4f %% of P L/4; reaction error %.4f %% (left), %.4f %% (right) of P; "
                   "end shear %.6e N = %.4f %% off P\n",
@@ -127,7 +141,8 @@ static void test_dynamic_moment_fryba(void **state)
 
 /* At an interior girder node of cases/small-system.yaml (a dynamic run with track, Rayleigh
  * damping and ballast), the section forces from the element on its left (at its right end) and
- * from the element on its right (at its left end) agree: no wheel acts on the girder itself. */
+ * from the element on its right (at its left end) agree: no wheel acts on the girder itself.
+ * Inside the elements the moment's slope is the shear (dM/dx = V). */
 static void test_nodal_consistency(void **state)
 {
     (void)state;
@@ -139,14 +154,14 @@ static void test_nodal_consistency(void **state)
     assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
     coupled_system *s = sim_system(sim);
     const bridge_mesh *b = &s->bridge;
-    double worst_M = 0.0, worst_V = 0.0, peak_M = 0.0, peak_V = 0.0;
+    double worst_M = 0.0, worst_V = 0.0, worst_slope = 0.0, peak_M = 0.0, peak_V = 0.0;
     const long n_steps = 2500; /* the first wagon's wheels on the span from about 0.9 s */
     for (long k = 1; k <= n_steps; k++) {
         const double t = (double)k * c->solver.dt_s;
         assert_int_equal(sim_newmark_step(sim, t, &err), TTBI_OK);
         if (k % 25 != 0) continue;
         const double *x = sim_displacement(sim), *v = sim_velocity(sim), *a = sim_acceleration(sim);
-        double step_peak_M = 0.0, step_peak_V = 0.0, dM = 0.0, dV = 0.0;
+        double step_peak_M = 0.0, step_peak_V = 0.0, dM = 0.0, dV = 0.0, slope = 0.0;
         for (long e = 1; e < b->n_girder_elements; e++) {
             section_force left, right;
             girder_section_in(s, e - 1, b->elements[e - 1].length_m, x, v, a, &left);
@@ -155,15 +170,25 @@ static void test_nodal_consistency(void **state)
             step_peak_V = fmax(step_peak_V, fabs(right.shear_N));
             dM = fmax(dM, fabs(left.moment_N_m - right.moment_N_m));
             dV = fmax(dV, fabs(left.shear_N - right.shear_N));
+            /* inside the element (through the ballast's pieces): dM/dx = V */
+            const double h = 1e-3, xs = 0.37 * b->elements[e].length_m;
+            section_force lo, mid, hi;
+            girder_section_in(s, e, xs - h, x, v, a, &lo);
+            girder_section_in(s, e, xs, x, v, a, &mid);
+            girder_section_in(s, e, xs + h, x, v, a, &hi);
+            slope = fmax(slope, fabs((hi.moment_N_m - lo.moment_N_m) / (2 * h) - mid.shear_N));
         }
         peak_M = fmax(peak_M, step_peak_M);
         peak_V = fmax(peak_V, step_peak_V);
         if (step_peak_M > 0) worst_M = fmax(worst_M, dM / step_peak_M);
         if (step_peak_V > 0) worst_V = fmax(worst_V, dV / step_peak_V);
+        worst_slope = fmax(worst_slope, slope);
     }
     print_message("nodal consistency: peak |M| %.4e N m, |V| %.4e N; largest left−right "
-                  "difference %.2e (M), %.2e (V) relative to the step's peak\n",
-                  peak_M, peak_V, worst_M, worst_V);
+                  "difference %.2e (M), %.2e (V) relative to the step's peak; inside the "
+                  "elements dM/dx − V within %.2e of the peak V (central differences, h 1 mm)\n",
+                  peak_M, peak_V, worst_M, worst_V, worst_slope / peak_V);
+    assert_true(worst_slope < 1e-6 * peak_V);
     assert_true(peak_M > 1e5);
     assert_true(worst_M < 1e-9);
     assert_true(worst_V < 1e-9);
