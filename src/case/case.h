@@ -143,7 +143,12 @@ typedef enum {
     PROBE_BRIDGE = 0, PROBE_RAIL = 1, PROBE_CONTACT_FORCE = 2, PROBE_CAR_BODY = 3, PROBE_BOGIE = 4
 } case_probe_kind;
 
-typedef enum { QTY_DISPLACEMENT = 0, QTY_VELOCITY = 1, QTY_ACCELERATION = 2, QTY_FORCE = 3 } case_quantity;
+/* Bridge probes may also ask for the girder's section forces and the normal stress at a fibre
+ * (src/MODEL.md "Section forces"); QTY_FORCE is a contact force's (not a word of the schema). */
+typedef enum {
+    QTY_DISPLACEMENT = 0, QTY_VELOCITY = 1, QTY_ACCELERATION = 2, QTY_MOMENT = 3, QTY_SHEAR = 4,
+    QTY_AXIAL = 5, QTY_STRESS = 6, QTY_FORCE = 7
+} case_quantity;
 
 typedef struct {
     char name[CASE_NAME_MAX];
@@ -154,6 +159,7 @@ typedef struct {
     int wheel;                         /* contact_force: 1-based wheel of that vehicle, front first */
     int bogie;                         /* bogie: 1 front, 2 rear */
     double lowpass_Hz;                 /* 0: none */
+    double y_m;                        /* stress: fibre below the centroid (y > 0 down) */
 } case_probe;
 
 typedef struct {
@@ -194,6 +200,18 @@ typedef struct {
                                           shortest girder element */
 } case_checks;
 
+/* Fatigue of the girder at stress probes (src/MODEL.md "Fatigue"): the EN 1993-1-9 curve of the
+ * detail category, or a user curve (m1, m2, N_D, N_L), and the bins of cycles.csv. */
+typedef struct {
+    int present;
+    int probes[CASE_MAX_PROBES];       /* indices into outputs.probes, each a stress probe */
+    int n_probes;
+    double detail_category_MPa;        /* Δσ_C at 2·10⁶ cycles */
+    double gamma_Ff, gamma_Mf;
+    double m1, m2, N_D, N_L;
+    double range_bin_MPa, mean_bin_MPa; /* cycles.csv */
+} case_fatigue;
+
 struct ttbi_case {
     char name[CASE_NAME_MAX];
     char path[CASE_PATH_MAX];
@@ -206,6 +224,7 @@ struct ttbi_case {
     case_reference references[CASE_MAX_REFERENCES];
     int n_references;
     case_checks checks;
+    case_fatigue fatigue;
 };
 
 /* c zeroed, then the defaults of every optional key the loader stores for a case whose mappings

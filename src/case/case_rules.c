@@ -167,8 +167,32 @@ static ttbi_status check_vehicle_probe(const map_read *m, const case_probe *p)
     return TTBI_OK;
 }
 
-/* A probe's quantity (the force for contact_force; a low-pass only on an acceleration) and its
- * place: on the girder, on the track, or a vehicle of the train. */
+static int is_section_quantity(case_quantity q)
+{
+    return q == QTY_MOMENT || q == QTY_SHEAR || q == QTY_AXIAL || q == QTY_STRESS;
+}
+
+/* A section force only on the girder (a bridge probe); y_m given exactly for a stress. */
+static ttbi_status check_section_probe(const map_read *m, const case_probe *p)
+{
+    char key_path[PATH_LEN];
+    int y = value_of(m->ld, m->map, "y_m");
+    if (is_section_quantity(p->quantity) && p->kind != PROBE_BRIDGE)
+        return fail(m->ld, value_of(m->ld, m->map, "quantity"), join(key_path, m->path, "quantity"),
+                    "%s is a section force of the girder; expected kind bridge, or a quantity "
+                    "displacement, velocity or acceleration", schema_quantity_word(p->quantity));
+    if (p->quantity == QTY_STRESS && y == 0)
+        return fail(m->ld, m->map, m->path, "a stress probe needs y_m; expected the fibre's "
+                    "distance below the girder's centroid in m (y_m > 0 below)");
+    if (p->quantity != QTY_STRESS && y != 0)
+        return fail(m->ld, y, join(key_path, m->path, "y_m"), "allowed only with quantity "
+                    "stress; this probe measures %s", schema_quantity_word(p->quantity));
+    return TTBI_OK;
+}
+
+/* A probe's quantity (the force for contact_force; a low-pass only on an acceleration; a
+ * section force only on the girder) and its place: on the girder, on the track, or a vehicle of
+ * the train. */
 ttbi_status validate_probe(const map_read *m)
 {
     case_probe *p = m->dest;
@@ -182,6 +206,7 @@ ttbi_status validate_probe(const map_read *m)
         return fail(m->ld, lowpass, join(key_path, m->path, "lowpass_Hz"), "allowed only with "
                     "quantity acceleration; this probe measures %s",
                     schema_quantity_word(p->quantity));
+    if (p->kind != PROBE_CONTACT_FORCE) TRY(check_section_probe(m, p));
     if (p->kind == PROBE_BRIDGE)
         return check_position(m->ld, m->map, m->path, "x_m", p->x_m, 0.0, L, "the girder");
     if (p->kind != PROBE_RAIL) return check_vehicle_probe(m, p);
@@ -213,6 +238,9 @@ ttbi_status read_reference_probe(const map_read *m, const field_spec *f)
 static const char *probe_unit(const case_probe *p)
 {
     if (p->kind == PROBE_CONTACT_FORCE) return "N";
+    if (p->quantity == QTY_MOMENT) return "N m";
+    if (p->quantity == QTY_SHEAR || p->quantity == QTY_AXIAL) return "N";
+    if (p->quantity == QTY_STRESS) return "Pa";
     return p->quantity == QTY_VELOCITY ? "m/s" : p->quantity == QTY_ACCELERATION ? "m/s^2" : "m";
 }
 
@@ -228,6 +256,61 @@ ttbi_status read_reference_unit(const map_read *m, const field_spec *f)
     if (given != NULL && strcmp(given, want) == 0) return TTBI_OK;
     return fail(m->ld, unit, join(key_path, m->path, f->key), "'%s' is not the unit of probe "
                 "'%s'; expected %s (values are in SI units)", given ? given : "", p->name, want);
+}
+
+/* The probes of the fatigue block: a non-empty list of names of stress probes, each once. */
+ttbi_status read_fatigue_probes(const map_read *m, const field_spec *f)
+{
+    const ttbi_case *c = m->top;
+    const case_outputs *o = &c->outputs;
+    case_fatigue *fa = m->dest;
+    char key_path[PATH_LEN], item[PATH_LEN], name[CASE_NAME_MAX];
+    int node = value_of(m->ld, m->map, f->key);
+    join(key_path, m->path, f->key);
+    if (type_of(m->ld, node) != YAML_SEQUENCE_NODE)
+        return fail_expected(m->ld, node, key_path, "a non-empty list of names of stress probes");
+    int n = yaml_tree_size(&m->ld->tree, node);
+    if (n == 0)
+        return fail(m->ld, node, key_path, "an empty list; expected a non-empty list of names of "
+                    "stress probes");
+    if (n > CASE_MAX_PROBES)
+        return fail(m->ld, node, key_path, "%d probes; expected at most %d", n, CASE_MAX_PROBES);
+    fa->n_probes = 0;
+    for (int i = 0; i < n; i++) {
+        int name_node = yaml_tree_item(&m->ld->tree, node, i);
+        item_path(item, key_path, i);
+        TRY(read_name(m->ld, name_node, item, f->name_chars, name));
+        int found = -1;
+        for (int k = 0; k < o->n_probes; k++)
+            if (strcmp(o->probes[k].name, name) == 0) found = k;
+        if (found < 0)
+            return fail(m->ld, name_node, item, "no probe named '%s'; expected the name of a "
+                        "stress probe of outputs.probes", name);
+        if (o->probes[found].quantity != QTY_STRESS)
+            return fail(m->ld, name_node, item, "probe '%s' measures %s; expected a probe of "
+                        "quantity stress", name, o->probes[found].kind == PROBE_CONTACT_FORCE
+                                                     ? "a contact force"
+                                                     : schema_quantity_word(o->probes[found].quantity));
+        for (int k = 0; k < fa->n_probes; k++)
+            if (fa->probes[k] == found)
+                return fail(m->ld, name_node, item, "probe '%s' is listed twice; expected each "
+                            "probe once", name);
+        fa->probes[fa->n_probes++] = found;
+    }
+    return TTBI_OK;
+}
+
+/* A user curve's N_D below its N_L. */
+ttbi_status validate_fatigue(const map_read *m)
+{
+    const case_fatigue *fa = m->dest;
+    char key_path[PATH_LEN];
+    if (fa->N_D < fa->N_L) return TTBI_OK;
+    int node = value_of(m->ld, m->map, "N_L");
+    const char *key = node != 0 ? "N_L" : "N_D";
+    if (node == 0) node = value_of(m->ld, m->map, "N_D");
+    return fail(m->ld, node, join(key_path, m->path, key), "N_D (%g) is not below N_L (%g); "
+                "expected N_D < N_L", fa->N_D, fa->N_L);
 }
 
 /* The bridge carries the case's name. */
