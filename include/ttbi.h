@@ -474,9 +474,10 @@ TTBI_API ttbi_status ttbi_study_point_case(const ttbi_study *s, size_t point, tt
 /* Write the irregularity of the case's run to dir/irregularity.csv (x_m, r_m; r positive down,
  * a dip) and, for a PSD sample, dir/irregularity_psd.csv (Omega_rad_m, the sample's Welch
  * estimate and the analytic one-sided spectrum in m²/(rad/m), in_band).  dir must exist.
- * Only the meshes and the train's positions are built, not a simulation.
+ * Only the meshes and the train's positions are built, not a simulation.  Holds dir's lock
+ * while it writes, as ttbi_sim_run does.
  * Errors: TTBI_ERR_INPUT (c or dir NULL, a profile file that cannot be read), TTBI_ERR_IO,
- * TTBI_ERR_NOMEM.  Thread-safe. */
+ * TTBI_ERR_NOMEM, TTBI_ERR_BUSY (another writer holds dir).  Thread-safe. */
 TTBI_API ttbi_status ttbi_irregularity_write(const ttbi_case *c, const char *dir, ttbi_error *err);
 
 /* ---- bridge modes --------------------------------------------------------------------------- */
@@ -485,9 +486,11 @@ TTBI_API ttbi_status ttbi_irregularity_write(const ttbi_case *c, const char *dir
  * Writes min(n, available) values to freq_Hz (and, if vertical is not NULL, 1 for a mode whose
  * kinetic energy is mostly vertical) and returns the count in *n_out.  If dir is not NULL, writes
  * dir/mode_shapes.csv: x_m along the girder and the vertical displacement of each mode
- * (mass-normalised, m·kg^-1/2).  freq_Hz has n elements, vertical (if not NULL) n.
+ * (mass-normalised, m·kg^-1/2), holding dir's lock as ttbi_sim_run does.  freq_Hz has n
+ * elements, vertical (if not NULL) n.
  * Errors: TTBI_ERR_INPUT (NULL c or n_out, NULL freq_Hz with n > 0, a bridge the modes cannot be
- * computed for), TTBI_ERR_NOMEM, TTBI_ERR_SOLVER (the eigensolver failed), TTBI_ERR_IO.
+ * computed for), TTBI_ERR_NOMEM, TTBI_ERR_SOLVER (the eigensolver failed), TTBI_ERR_IO,
+ * TTBI_ERR_BUSY (another writer holds dir).
  * Thread-safe. */
 TTBI_API ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *freq_Hz, int *vertical,
                                        size_t *n_out, const char *dir, ttbi_error *err);

@@ -212,6 +212,33 @@ static int count_progress(void *user, double fraction)
     return 0;
 }
 
+/* The library's other writers refuse a held directory too, and write once it is free. */
+static void test_other_writers_respect_the_lock(void **state)
+{
+    (void)state;
+    char dir[256];
+    make_dir("other_writers", dir, sizeof dir);
+    ttbi_case *c = NULL;
+    ttbi_error err;
+    assert_int_equal(ttbi_case_load("cases/small-system.yaml", NULL, 0, &c, &err), TTBI_OK);
+    pid_t holder = hold_in_child(dir);
+    double f_Hz[3];
+    size_t n = 0;
+    assert_int_equal(ttbi_irregularity_write(c, dir, &err), TTBI_ERR_BUSY);
+    assert_names_holder(&err, dir, holder);
+    assert_int_equal(ttbi_bridge_modes(c, 3, f_Hz, NULL, &n, dir, &err), TTBI_ERR_BUSY);
+    assert_names_holder(&err, dir, holder);
+    assert_int_equal(ttbi_bridge_modes(c, 3, f_Hz, NULL, &n, NULL, &err), TTBI_OK); /* no files */
+    assert_false(cli_file_exists(dir, "irregularity.csv"));
+    assert_false(cli_file_exists(dir, "mode_shapes.csv"));
+    kill_child(holder);
+    assert_int_equal(ttbi_irregularity_write(c, dir, &err), TTBI_OK);
+    assert_int_equal(ttbi_bridge_modes(c, 3, f_Hz, NULL, &n, dir, &err), TTBI_OK);
+    assert_true(cli_file_exists(dir, "irregularity.csv"));
+    assert_true(cli_file_exists(dir, "mode_shapes.csv"));
+    ttbi_case_free(c);
+}
+
 /* ttbi_sim_run into a directory another process holds: TTBI_ERR_BUSY before any step (no
  * progress), nothing in the directory touched (an earlier run's files stay as they were); once
  * the holder is gone the same simulation runs (the refusal did not spoil it) and replaces the
@@ -377,6 +404,7 @@ int main(void)
         cmocka_unit_test(test_discarded_file_leaves_nothing),
         cmocka_unit_test(test_lock_refuses_a_second_holder),
         cmocka_unit_test(test_lock_in_a_missing_directory),
+        cmocka_unit_test(test_other_writers_respect_the_lock),
         cmocka_unit_test(test_run_into_a_directory_in_use),
         cmocka_unit_test(test_two_runs_into_one_directory),
         cmocka_unit_test(test_two_sweeps_into_one_directory),

@@ -12,6 +12,7 @@
 
 #include "base/api_struct.h"
 #include "base/c_numeric.h"
+#include "base/dir_lock.h"
 #include "base/error.h"
 #include "base/safe_file.h"
 #include "model/irregularity_spectrum.h"
@@ -111,10 +112,13 @@ ttbi_status ttbi_irregularity_write(const ttbi_case *c, const char *dir, ttbi_er
     TRY(api_require(dir, "ttbi_irregularity_write", "dir", err));
     irregularity_model m;
     memset(&m, 0, sizeof m);
-    c_numeric_scope numbers; /* '.' decimals in any host locale (base/c_numeric.h) */
-    TRY(c_numeric_scope_enter(&numbers, err));
-    ttbi_status status = write_for_case(c, &m, dir, err);
+    dir_lock lock; /* one writer per directory (base/dir_lock.h) */
+    TRY(dir_lock_take(&lock, dir, err));
+    c_numeric_scope numbers = {.previous = (locale_t)0}; /* '.' decimals in any host locale */
+    ttbi_status status = c_numeric_scope_enter(&numbers, err);
+    if (status == TTBI_OK) status = write_for_case(c, &m, dir, err);
     c_numeric_scope_leave(&numbers);
+    dir_lock_release(&lock);
     irregularity_free(m.irr);
     train_layout_free(&m.train);
     track_mesh_free(&m.track);

@@ -8,6 +8,7 @@
 #include "assemble/modes.h"
 #include "base/api_struct.h"
 #include "base/c_numeric.h"
+#include "base/dir_lock.h"
 #include "base/error.h"
 #include "base/safe_file.h"
 
@@ -62,10 +63,13 @@ ttbi_status ttbi_bridge_modes(const ttbi_case *c, size_t n, double *freq_Hz, int
     if (n > 0) TRY(api_require(freq_Hz, "ttbi_bridge_modes", "freq_Hz", err));
     bridge_mesh mesh;
     TRY(bridge_mesh_build(&c->bridge, &mesh, err));
-    c_numeric_scope numbers; /* the shapes file with '.' decimals in any host locale */
-    ttbi_status status = c_numeric_scope_enter(&numbers, err);
+    dir_lock lock = {.fd = -1}; /* one writer per directory (base/dir_lock.h) */
+    ttbi_status status = dir != NULL ? dir_lock_take(&lock, dir, err) : TTBI_OK;
+    c_numeric_scope numbers = {.previous = (locale_t)0}; /* '.' decimals in any host locale */
+    if (status == TTBI_OK) status = c_numeric_scope_enter(&numbers, err);
     if (status == TTBI_OK) status = modes_of_mesh(&mesh, n, freq_Hz, vertical, n_out, dir, err);
     c_numeric_scope_leave(&numbers);
+    dir_lock_release(&lock);
     bridge_mesh_free(&mesh);
     return status;
 }
