@@ -22,12 +22,10 @@
 
 static const double L = 25.0, E = 2.87e9, I = 2.9, m = 2303.0, P = 56407.5;
 
-/* The beam of cases/beam-moving-force.yaml crossed at 0.05 m/s: quasi-static (the speed
- * parameter v / (2 f1 L) is 2e-4), so the section forces are those of the statics. */
-static void test_slow_crossing_statics(void **state)
+/* The force P crossing the beam at v (m/s) in steps of dt (s), from the front end to the back,
+ * standing in its static equilibrium at t = 0. */
+static ttbi_sim *force_crossing(double v, double dt)
 {
-    (void)state;
-    const double v = 0.05, dt = 0.05;
     ttbi_case c;
     tc_defaults(&c);
     tc_continuous_beam(&c, &L, 1, E, I, m, 0.5);
@@ -41,6 +39,17 @@ static void test_slow_crossing_statics(void **state)
     ttbi_error err;
     assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
     assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
+    return sim;
+}
+
+/* The beam of cases/beam-moving-force.yaml crossed at 0.05 m/s: quasi-static (the speed
+ * parameter v / (2 f1 L) is 2e-4), so the section forces are those of the statics. */
+static void test_slow_crossing_statics(void **state)
+{
+    (void)state;
+    const double v = 0.05, dt = 0.05;
+    ttbi_error err;
+    ttbi_sim *sim = force_crossing(v, dt);
     coupled_system *s = sim_system(sim);
     const double M_ref = P * L / 4;
     double peak = 0.0, line_err = 0.0, shear_err = 0.0, right_err = 0.0, stress_err = 0.0;
@@ -100,19 +109,8 @@ static void test_dynamic_moment_fryba(void **state)
 {
     (void)state;
     const double v = 27.78, dt = 1e-3;
-    ttbi_case c;
-    tc_defaults(&c);
-    tc_continuous_beam(&c, &L, 1, E, I, m, 0.5);
-    c.train.speed_m_s = v;
-    c.train.start_x_m = 0.0;
-    c.solver.dt_s = dt;
-    c.solver.t_end_s = L / v;
-    case_vehicle_type force = {.kind = VEHICLE_MOVING_FORCE, .force_N = P};
-    tc_add_vehicles(&c, &force, 1);
-    ttbi_sim *sim;
     ttbi_error err;
-    assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
-    assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
+    ttbi_sim *sim = force_crossing(v, dt);
     coupled_system *s = sim_system(sim);
     double sum_sq = 0.0, peak = 0.0, peak_ref = 0.0;
     long n = 0;
