@@ -70,6 +70,7 @@ static void add_field(const field_spec *f, const char *prefix, const char *kind)
     k->kinds = strcmp(f->key, "kind") == 0 ? f->choices : NULL;
     char sub[PATH_MAX_LEN];
     if (f->type == V_MAP) walk(f->sub, k->path);
+    if (f->or_map != NULL) walk(f->or_map, k->path); /* a list that may be a mapping instead */
     if (f->type == V_LIST && f->sub != NULL) {
         snprintf(sub, sizeof sub, "%s[i]", k->path);
         walk(f->sub, sub);

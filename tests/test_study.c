@@ -136,6 +136,121 @@ static void test_zip_and_no_seeds(void **state)
     ttbi_study_free(s);
 }
 
+/* The labels and the overrides of axis 0 of s, "key=label", at the first n points. */
+static void assert_range_points(const ttbi_study *s, const char *key, const char *const *labels,
+                                size_t n)
+{
+    assert_int_equal(ttbi_study_point_count(s), n);
+    for (size_t i = 0; i < n; i++) {
+        const char *o[64];
+        size_t n_o = 0;
+        char expected[128];
+        assert_string_equal(ttbi_study_point_label(s, i, 0), labels[i]);
+        assert_int_equal(ttbi_study_point_overrides(s, i, o, 64, &n_o, NULL), TTBI_OK);
+        assert_int_equal(n_o, 1);
+        snprintf(expected, sizeof expected, "%s=%s", key, labels[i]);
+        assert_string_equal(o[0], expected);
+    }
+}
+
+/* An axis over a range {from, to, step}: from + i step written with %.12g, `to` included when on
+ * the grid; zipped with a list of the same length. */
+static void test_range_axis(void **state)
+{
+    (void)state;
+    ttbi_study *s = load_ok("speeds.yaml",
+                            "base: @TOP@/cases/small-system.yaml\n"
+                            "axes:\n"
+                            "  - {key: train.speed_km_h, values: {from: 40, to: 120, step: 2}}\n");
+    assert_int_equal(ttbi_study_point_count(s), 41);
+    assert_string_equal(ttbi_study_axis_name(s, 0), "train.speed_km_h");
+    assert_string_equal(ttbi_study_point_label(s, 0, 0), "40");
+    assert_string_equal(ttbi_study_point_label(s, 1, 0), "42");
+    assert_string_equal(ttbi_study_point_label(s, 40, 0), "120");
+    ttbi_case *c;
+    ttbi_error err;
+    assert_int_equal(ttbi_study_point_case(s, 40, &c, &err), TTBI_OK);
+    assert_close(c->train.speed_m_s, 120 / 3.6, 1e-15, 0);
+    ttbi_case_free(c);
+    ttbi_study_free(s);
+
+    /* 0.1 steps: 0 + 3 * 0.1 is 0.30000000000000004, written "0.3"; 1 is on the grid */
+    static const char *const tenths[] = {"0", "0.1", "0.2", "0.3", "0.4", "0.5",
+                                         "0.6", "0.7", "0.8", "0.9", "1"};
+    s = load_ok("tenths.yaml", "base: @TOP@/cases/small-system.yaml\n"
+                               "axes: [{key: irregularity.x0_m,\n"
+                               "        values: {from: 0, to: 1, step: 0.1}}]\n");
+    assert_range_points(s, "irregularity.x0_m", tenths, 11);
+    ttbi_study_free(s);
+
+    /* a `to` not on the grid: the last value below it */
+    static const char *const off_grid[] = {"0", "0.3", "0.6", "0.9"};
+    s = load_ok("offgrid.yaml", "base: @TOP@/cases/small-system.yaml\n"
+                                "axes: [{key: irregularity.x0_m,\n"
+                                "        values: {from: 0, to: 1, step: 0.3}}]\n");
+    assert_range_points(s, "irregularity.x0_m", off_grid, 4);
+    ttbi_study_free(s);
+
+    /* from = to: one value */
+    static const char *const one[] = {"2.5"};
+    s = load_ok("one.yaml",
+                "base: @TOP@/cases/small-system.yaml\n"
+                "axes: [{key: train.speed_m_s, values: {from: 2.5, to: 2.5, step: 1}}]\n");
+    assert_range_points(s, "train.speed_m_s", one, 1);
+    ttbi_study_free(s);
+
+    /* zipped with a list of the same length */
+    s = load_ok("ziprange.yaml",
+                "base: @TOP@/cases/small-system.yaml\n"
+                "axes:\n"
+                "  - {key: train.speed_km_h, values: {from: 60, to: 100, step: 20}}\n"
+                "  - {key: bridge.damping.ratio, values: [0.01, 0.02, 0.03]}\n"
+                "combine: zip\n");
+    assert_int_equal(ttbi_study_point_count(s), 3);
+    assert_string_equal(ttbi_study_point_label(s, 1, 0), "80");
+    assert_string_equal(ttbi_study_point_label(s, 1, 1), "0.02");
+    const char *o[64];
+    size_t n = 0;
+    assert_int_equal(ttbi_study_point_overrides(s, 2, o, 64, &n, NULL), TTBI_OK);
+    assert_int_equal(n, 2);
+    assert_string_equal(o[0], "train.speed_km_h=100");
+    assert_string_equal(o[1], "bridge.damping.ratio=0.03");
+    assert_int_equal(ttbi_study_point_case(s, 1, &c, &err), TTBI_OK);
+    assert_close(c->train.speed_m_s, 80 / 3.6, 1e-15, 0);
+    assert_close(c->bridge.damping_ratio, 0.02, 0, 0);
+    ttbi_case_free(c);
+    ttbi_study_free(s);
+}
+
+/* Each error of a range at its line and column. */
+static void test_range_errors(void **state)
+{
+    (void)state;
+    static const char head[] = "base: @TOP@/cases/small-system.yaml\naxes:\n";
+    char text[512];
+#define RANGE_BAD(values, column, msg)                                                          \
+    (snprintf(text, sizeof text, "%s  - {key: train.speed_km_h, values: %s}\n", head, values), \
+     load_bad(text, 3, column, msg))
+    RANGE_BAD("{from: 40, to: 120, step: 0}", 63,
+              "axes[0].values.step: 0 is not a positive step; expected a number > 0");
+    RANGE_BAD("{from: 40, to: 120, step: -2}", 63, "axes[0].values.step: -2 is not a positive");
+    RANGE_BAD("{from: 120, to: 40, step: 2}", 53,
+              "axes[0].values.to: 40 is below from (120); expected to >= from");
+    RANGE_BAD("{from: 0, to: 1e7, step: 1}", 37,
+              "axes[0].values: from 0 to 10000000 in steps of 1 are 10000001 values; expected at "
+              "most 1000000 values of an axis");
+    RANGE_BAD("{from: 40, to: 120, stp: 2}", 57, "unknown key 'stp'");
+    RANGE_BAD("{from: 40, to: 120}", 37, "axes[0].values: missing required key 'step'");
+    RANGE_BAD("{from: forty, to: 120, step: 2}", 44, "axes[0].values.from: expected a number");
+    RANGE_BAD("{from: 40, to: .inf, step: 2}", 52,
+              "axes[0].values.to: expected a finite number, got '.inf'");
+    RANGE_BAD("{from: 40, to: 120, step: [2]}", 63, "axes[0].values.step: expected a number");
+    /* a value of the range that the key refuses: at the range, naming the point */
+    RANGE_BAD("{from: -20, to: 20, step: 20}", 37,
+              "point 0 (train.speed_km_h=-20): train.speed_km_h=-20:");
+#undef RANGE_BAD
+}
+
 /* A bad value in the last point, a key no case has, a seed for a sine, and the file's own errors:
  * each is reported at once, at the study file's line and column. */
 static void test_validation_errors(void **state)
@@ -210,6 +325,8 @@ int main(void)
         cmocka_unit_test(test_product_order_and_overrides),
         cmocka_unit_test(test_zip_and_no_seeds),
         cmocka_unit_test(test_validation_errors),
+        cmocka_unit_test(test_range_axis),
+        cmocka_unit_test(test_range_errors),
     };
     return cmocka_run_group_tests_name("study", tests, scratch_dir_create, scratch_dir_remove);
 }

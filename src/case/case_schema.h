@@ -73,6 +73,7 @@ struct field_spec {
     const char *doc;            /* what it is, for "missing required key" */
     const char *const *choices; /* V_CHOICE, V_FLAGS: NULL-terminated */
     const map_spec *sub;        /* V_MAP, lists of mappings */
+    const map_spec *or_map;     /* V_LIST: the mapping it may be instead (a range of values) */
     const char *exclusive;      /* the other key of a mutually exclusive pair */
     size_t offset;              /* where the value is stored in the mapping's struct; NO_DEST */
     double si_divisor;          /* V_NUMBER in another unit: stored as value / si_divisor */

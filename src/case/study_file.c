@@ -2,12 +2,13 @@
  * study_file.c — reading a study file (cases/README.md, "Study files") with the generic reader
  * of case files (case_reader.h): the tables of its keys, which tests/test_case_docs.c checks
  * against cases/README.md; the keys read into the study's pool of overrides (set, the values and
- * the variants of the axes, the seeds); the checks across keys (the two shapes of an axis, zip,
- * the number of points).  Its errors are located as those of case files,
+ * the variants of the axes, the seeds); the checks across keys (the two shapes of an axis, a
+ * range of values, zip, the number of points).  Its errors are located as those of case files,
  * FILE:LINE:COLUMN: path: what is wrong; what was expected.
  */
 #include "case/study.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -106,7 +107,64 @@ static ttbi_status copy_label(const loader *ld, int node, const char *path,
     return TTBI_OK;
 }
 
-/* The values of an axis of values: each one override of its key, and its label. */
+/* A range of values of an axis, {from, to, step}, in the key's own unit. */
+typedef struct {
+    double from, to, step;
+} values_range;
+
+#define RANGE_GRID_TOL 1e-9 /* a `to` within this fraction of the step of the grid is on it */
+
+/* The number of values of a range: from, from + step, ... up to and including to when it lies on
+ * the grid within RANGE_GRID_TOL of the step. */
+static double range_count(const values_range *r)
+{
+    return floor((r->to - r->from) / r->step + RANGE_GRID_TOL) + 1.0;
+}
+
+/* A range: step > 0, to >= from, at most STUDY_POINTS_MAX values. */
+static ttbi_status validate_range(const map_read *m)
+{
+    const loader *ld = m->ld;
+    const values_range *r = m->dest;
+    char path[PATH_LEN];
+    if (!(r->step > 0.0))
+        return fail(ld, value_of(ld, m->map, "step"), join(path, m->path, "step"), "%s is not "
+                    "a positive step; expected a number > 0",
+                    yaml_tree_scalar(&ld->tree, value_of(ld, m->map, "step")));
+    if (r->to < r->from)
+        return fail(ld, value_of(ld, m->map, "to"), join(path, m->path, "to"), "%s is below "
+                    "from (%.12g); expected to >= from",
+                    yaml_tree_scalar(&ld->tree, value_of(ld, m->map, "to")), r->from);
+    double n = range_count(r);
+    if (!(n <= STUDY_POINTS_MAX))
+        return fail(ld, m->map, m->path, "from %.12g to %.12g in steps of %.12g are %.0f values; "
+                    "expected at most %d values of an axis", r->from, r->to, r->step, n,
+                    STUDY_POINTS_MAX);
+    return TTBI_OK;
+}
+
+static const map_spec range_spec;
+
+/* The values of a range, each from + i step written with %.12g: one override of key located at
+ * the range's mapping, and its label. */
+static ttbi_status read_values_range(const loader *ld, ttbi_study *s, study_axis *axis,
+                                     const char *key, int map, const char *path)
+{
+    values_range r;
+    TRY(read_map(ld, map, path, &range_spec, &r, -1, s));
+    axis->n_levels = (int)range_count(&r);
+    TRY(new_levels(ld, axis));
+    for (int i = 0; i < axis->n_levels; i++) {
+        study_level *level = &axis->levels[i];
+        *level = (study_level){.first = s->n_pool, .count = 1};
+        snprintf(level->label, sizeof level->label, "%.12g", r.from + i * r.step);
+        TRY(push_override(ld, s, key, level->label, map));
+    }
+    return TTBI_OK;
+}
+
+/* The values of an axis of values, a list or a range: each one override of its key, and its
+ * label. */
 static ttbi_status read_axis_values(const map_read *m, const field_spec *f)
 {
     const loader *ld = m->ld;
@@ -122,9 +180,11 @@ static ttbi_status read_axis_values(const map_read *m, const field_spec *f)
     if (list == 0)
         return fail(ld, m->map, m->path, "missing required key '%s' of an axis of values (%s)",
                     f->key, f->doc);
+    const char *key = yaml_tree_scalar(&ld->tree, key_node);
+    if (type_of(ld, list) == YAML_MAPPING_NODE)
+        return read_values_range(ld, s, axis, key, list, path);
     TRY(expect_list(ld, list, path, 1, STUDY_POINTS_MAX, &axis->n_levels));
     TRY(new_levels(ld, axis));
-    const char *key = yaml_tree_scalar(&ld->tree, key_node);
     for (int i = 0; i < axis->n_levels; i++) {
         int item = yaml_tree_item(&ld->tree, list, i);
         study_level *level = &axis->levels[i];
@@ -251,6 +311,20 @@ static const range R_SEED_COUNT = {1.0, STUDY_POINTS_MAX, 0, 0, 0, 0};
 static const range R_SEED = {0.0, SEED_MAX, 0, 0, 0, 0};
 static const char *const combinations[] = {"product", "zip", NULL};
 
+static const range R_ANY = {-HUGE_VAL, HUGE_VAL, 0, 0, 0, 0};
+
+static const field_spec range_fields[] = {
+    {.key = "from", .type = V_NUMBER, .presence = REQUIRED, .range = &R_ANY, .unit = "",
+     .doc = "the first value, in the key's unit", .offset = offsetof(values_range, from)},
+    {.key = "to", .type = V_NUMBER, .presence = REQUIRED, .range = &R_ANY, .unit = "",
+     .doc = "the last value, included when on the grid", .offset = offsetof(values_range, to)},
+    {.key = "step", .type = V_NUMBER, .presence = REQUIRED, .range = &R_ANY, .unit = "",
+     .doc = "the step, > 0", .offset = offsetof(values_range, step)},
+};
+static const map_spec range_spec = {.fields = range_fields,
+    .n_fields = sizeof range_fields / sizeof range_fields[0],
+    .validate = validate_range};
+
 static const field_spec variant_fields[] = {
     {.key = "name", .type = V_NAME, .presence = REQUIRED, .unit = "",
      .doc = "the variant's label in the tables", .offset = offsetof(study_level, label)},
@@ -265,7 +339,8 @@ static const field_spec axis_fields[] = {
      .doc = "the key path of an axis of values, or the variants of an axis of variants",
      .exclusive = "variants", .offset = NO_DEST, .read = read_axis_key},
     {.key = "values", .type = V_LIST, .presence = OPTIONAL, .unit = "",
-     .doc = "the values of the key", .offset = NO_DEST, .read = read_axis_values},
+     .doc = "the values of the key", .or_map = &range_spec, .offset = NO_DEST,
+     .read = read_axis_values},
     {.key = "name", .type = V_NAME, .presence = OPTIONAL, .unit = "",
      .doc = "the axis's name in the tables", .offset = offsetof(study_axis, name)},
     {.key = "variants", .type = V_LIST, .presence = ONE_OF, .unit = "",
