@@ -70,6 +70,9 @@ static const baseline_run runs[] = {
     {"yellow-river-degradation", "cases/yellow-river.yaml",
      "study yellow-river-degradation, variant stiffness-20%, seed 5, first 5 s",
      {"bridge.stiffness_factor=0.8", "irregularity.seed=5", "solver.t_end_s=5", NULL}},
+    {"yellow-river-speeds", "cases/yellow-river.yaml",
+     "study yellow-river-speeds, speed_km_h 100, first 5 s",
+     {"train.speed_km_h=100", "solver.t_end_s=5", NULL}},
 };
 
 /* ---- a YAML file as flat KEY = SCALAR pairs (mapping keys and sequence indices joined by '.') */
