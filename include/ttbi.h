@@ -65,7 +65,7 @@ extern "C" {
 /* The version of this header (the contract's point 5); ttbi_version() is the library's, at run
  * time. */
 #define TTBI_VERSION_MAJOR 0
-#define TTBI_VERSION_MINOR 4
+#define TTBI_VERSION_MINOR 5
 #define TTBI_VERSION_PATCH 0
 #define TTBI_VERSION_STRING_(x) #x
 #define TTBI_VERSION_STRING(x) TTBI_VERSION_STRING_(x)
@@ -700,7 +700,11 @@ TTBI_API void ttbi_calibration_result_free(ttbi_calibration_result *r);
  * 1 % says so; or the law asked for); every later passage is charted: z = (y − ŷ(T)) / σ_ref,
  * the two-sided EWMA (λ 0.2) with limits set for an in-control average run length of 500
  * passages.  The base case is read once, at ttbi_campaign_create.  The handle is used by one
- * thread at a time; two campaigns do not interfere. */
+ * thread at a time, except by ttbi_campaign_fit, which only reads it: once the fits no longer
+ * depend on one another (ttbi_campaign_fits_independent), several threads or processes may fit
+ * passages at once and ttbi_campaign_record their results in the passages' order, which gives
+ * bit for bit what ttbi_campaign_add_passage of each in turn gives.  Two campaigns do not
+ * interfere. */
 typedef struct ttbi_campaign ttbi_campaign;
 
 /* The temperature law of the reference period. */
@@ -784,6 +788,23 @@ TTBI_API ttbi_status ttbi_campaign_create(const ttbi_campaign_spec *spec, ttbi_c
  * ttbi_calibrate's. */
 TTBI_API ttbi_status ttbi_campaign_add_passage(ttbi_campaign *c, const ttbi_passage *passage,
                                                ttbi_passage_result *out, ttbi_error *err);
+/* Fit the passage as ttbi_campaign_add_passage would fit it next, without recording it: *out
+ * gets everything but index and the chart's members (index 0, charted 0).  jobs: runs at once
+ * in this fit (0: the spec's).  c is only read (see above).  Errors: ttbi_campaign_add_passage's;
+ * TTBI_ERR_INPUT for jobs < 0. */
+TTBI_API ttbi_status ttbi_campaign_fit(const ttbi_campaign *c, const ttbi_passage *passage,
+                                       int jobs, ttbi_passage_result *out, ttbi_error *err);
+/* Record *result, ttbi_campaign_fit's of passage, as the campaign's next passage: sets its
+ * index and chart members as ttbi_campaign_add_passage would.  Errors: TTBI_ERR_INPUT (NULL c,
+ * passage or result, a wrong size, a result of other keys, or one whose fit did not start where
+ * the campaign's next passage starts: a fit made ahead of its turn while the fits still depend
+ * on one another); the campaign is then as it was. */
+TTBI_API ttbi_status ttbi_campaign_record(ttbi_campaign *c, const ttbi_passage *passage,
+                                          ttbi_passage_result *result, ttbi_error *err);
+/* 1 when the next passages' fits start from values no later passage changes — after the
+ * reference period with the law's start, or every passage with cold_start — so that they may
+ * be fitted at once; 0 otherwise or for a NULL c. */
+TTBI_API int ttbi_campaign_fits_independent(const ttbi_campaign *c);
 /* The passages processed (0 for a NULL c). */
 TTBI_API size_t ttbi_campaign_passage_count(const ttbi_campaign *c);
 /* The index of the first alarm (0: none yet) into *first_alarm and whether the last passage is

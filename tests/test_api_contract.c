@@ -535,6 +535,45 @@ static void null_campaign_add_passage(void)
     ttbi_campaign_free(c);
 }
 
+static void null_campaign_fit(void)
+{
+    ttbi_passage p = {.size = sizeof p, .id = "a"};
+    ttbi_passage_result r = {.size = sizeof r};
+    EXPECT_INPUT_ERROR(ttbi_campaign_fit(NULL, &p, 0, &r, &err), "ttbi_campaign_fit: c is NULL");
+    ttbi_campaign *c = new_campaign();
+    EXPECT_INPUT_ERROR(ttbi_campaign_fit(c, NULL, 0, &r, &err),
+                       "ttbi_campaign_fit: passage is NULL");
+    EXPECT_INPUT_ERROR(ttbi_campaign_fit(c, &p, 0, NULL, &err), "ttbi_campaign_fit: out is NULL");
+    EXPECT_INPUT_ERROR(ttbi_campaign_fit(c, &p, -1, &r, &err),
+                       "ttbi_campaign_fit: jobs is -1; expected 0 (the campaign's) or more");
+    EXPECT_INPUT_ERROR(ttbi_campaign_fit(c, &p, 0, &r, &err),
+                       "ttbi_campaign_fit: passage (a): record is NULL");
+    ttbi_campaign_free(c);
+}
+
+static void null_campaign_record(void)
+{
+    ttbi_passage p = {.size = sizeof p};
+    ttbi_passage_result r = {.size = sizeof r};
+    EXPECT_INPUT_ERROR(ttbi_campaign_record(NULL, &p, &r, &err),
+                       "ttbi_campaign_record: c is NULL");
+    ttbi_campaign *c = new_campaign();
+    EXPECT_INPUT_ERROR(ttbi_campaign_record(c, NULL, &r, &err),
+                       "ttbi_campaign_record: passage is NULL");
+    EXPECT_INPUT_ERROR(ttbi_campaign_record(c, &p, NULL, &err),
+                       "ttbi_campaign_record: result is NULL");
+    EXPECT_INPUT_ERROR(ttbi_campaign_record(c, &p, &r, &err),
+                       "ttbi_campaign_record: passage 1: the result is not a fit of this "
+                       "campaign's keys (from ttbi_campaign_fit)");
+    assert_int_equal(ttbi_campaign_passage_count(c), 0);
+    ttbi_campaign_free(c);
+}
+
+static void null_campaign_fits_independent(void)
+{
+    assert_int_equal(ttbi_campaign_fits_independent(NULL), 0);
+}
+
 static void null_campaign_passage_count(void)
 {
     assert_int_equal(ttbi_campaign_passage_count(NULL), 0);
@@ -746,6 +785,9 @@ static const struct {
     {"ttbi_campaign_create", null_campaign_create},
     {"ttbi_campaign_add_passage", null_campaign_add_passage},
     {"ttbi_campaign_passage_count", null_campaign_passage_count},
+    {"ttbi_campaign_fit", null_campaign_fit},
+    {"ttbi_campaign_record", null_campaign_record},
+    {"ttbi_campaign_fits_independent", null_campaign_fits_independent},
     {"ttbi_campaign_alarm", null_campaign_alarm},
     {"ttbi_campaign_save", null_campaign_save},
     {"ttbi_campaign_restore", null_campaign_restore},
@@ -927,6 +969,10 @@ static void test_growable_structs_of_a_wrong_size(void **state)
     ttbi_passage_result pr = {.size = sizeof pr};
     EXPECT_SIZE_ERROR(ttbi_passage, ttbi_campaign_add_passage(c, p, &pr, &err));
     EXPECT_SIZE_ERROR(ttbi_passage_result, ttbi_campaign_add_passage(c, &passage, p, &err));
+    EXPECT_SIZE_ERROR(ttbi_passage, ttbi_campaign_fit(c, p, 0, &pr, &err));
+    EXPECT_SIZE_ERROR(ttbi_passage_result, ttbi_campaign_fit(c, &passage, 0, p, &err));
+    EXPECT_SIZE_ERROR(ttbi_passage, ttbi_campaign_record(c, p, &pr, &err));
+    EXPECT_SIZE_ERROR(ttbi_passage_result, ttbi_campaign_record(c, &passage, p, &err));
     EXPECT_SIZE_ERROR(ttbi_campaign_trend, ttbi_campaign_trend_of(c, 0, p, &err));
     ttbi_campaign_free(c);
 }

@@ -4,8 +4,11 @@
  * passage's axles in place of its train (campaign_train.c), its speed as an override, and the
  * keys started where the previous passage's fit ended during the reference period, after it at
  * the law's ŷ(T) for the passage's temperature (or always at the case's values); with a fatigue
- * block, the passage's damage at the fitted values (campaign_damage.c); the fitted values of the reference period collected, each key's temperature
- * law fitted when it is complete, and every later passage charted (campaign_state.c).
+ * block, the passage's damage at the fitted values (campaign_damage.c).  The fit only reads the
+ * campaign (ttbi_campaign_fit); recording it (ttbi_campaign_record) checks that it started where
+ * the campaign's next passage starts, collects the reference period's fitted values, fits each
+ * key's temperature law when the period is complete and charts every later passage
+ * (campaign_state.c).  ttbi_campaign_add_passage is the one and then the other.
  */
 #include "fit/campaign.h"
 
@@ -250,11 +253,14 @@ static void add_override(passage_overrides *o, const char *key, double value)
     o->n++;
 }
 
-static ttbi_status passage_error(const ttbi_passage *p, size_t index, ttbi_error *err,
-                                 const char *what)
+/* A passage's error from fn; index 0: not known yet (a fit made ahead of its turn). */
+static ttbi_status passage_error(const char *fn, const ttbi_passage *p, size_t index,
+                                 ttbi_error *err, const char *what)
 {
-    error_set(err, NULL, 0, 0, "ttbi_campaign_add_passage: passage %zu%s%s%s: %s", index,
-              p->id ? " (" : "", p->id ? p->id : "", p->id ? ")" : "", what);
+    char number[32] = "";
+    if (index > 0) snprintf(number, sizeof number, " %zu", index);
+    error_set(err, NULL, 0, 0, "%s: passage%s%s%s%s: %s", fn, number, p->id ? " (" : "",
+              p->id ? p->id : "", p->id ? ")" : "", what);
     return TTBI_ERR_INPUT;
 }
 
@@ -270,19 +276,15 @@ static double start_value(const ttbi_campaign *c, size_t k, double temperature_C
     return fmin(fmax(y, c->lo[k]), c->hi[k]);
 }
 
-static ttbi_status build_overrides(const ttbi_campaign *c, const ttbi_passage *p,
-                                   passage_overrides *o, ttbi_error *err)
+static void build_overrides(const ttbi_campaign *c, const ttbi_passage *p,
+                            passage_overrides *o)
 {
-    size_t index = c->n_passages + 1;
     o->n = 0;
-    if (p->n_axles > 0 && (p->axle_x_m == NULL || p->axle_load_N == NULL))
-        return passage_error(p, index, err, "axle_x_m or axle_load_N is NULL");
     for (size_t i = 0; i < c->n_overrides; i++) o->all[o->n++] = c->overrides[i];
     if (p->speed_m_s != 0) add_override(o, "train.speed_m_s", p->speed_m_s);
     /* the warm start: the keys' values in the case the fit starts from */
     for (size_t k = 0; k < c->n_keys; k++)
         add_override(o, c->keys[k], start_value(c, k, p->temperature_C));
-    return TTBI_OK;
 }
 
 /* |column|max of a result's n_rows × n_columns table. */
@@ -312,8 +314,8 @@ static void fill_fit(const ttbi_calibration_result *r, ttbi_passage_result *out)
 }
 
 /* The fitted passage into the reference period or onto the charts (all keys or none). */
-static ttbi_status record_passage(ttbi_campaign *c, double temperature_C,
-                                  ttbi_passage_result *out, ttbi_error *err)
+static ttbi_status chart_passage(ttbi_campaign *c, double temperature_C,
+                                 ttbi_passage_result *out, ttbi_error *err)
 {
     size_t i = c->n_passages;
     if (i < c->n_reference) {
@@ -350,21 +352,27 @@ static ttbi_status record_passage(ttbi_campaign *c, double temperature_C,
     return TTBI_OK;
 }
 
-static ttbi_status fit_passage(ttbi_campaign *c, const ttbi_passage *p, ttbi_passage_result *out,
+/* The passage's fit from the campaign's start for it, the damage at the fitted values; c only
+ * read.  fn and index for messages. */
+static ttbi_status fit_passage(const ttbi_campaign *c, const ttbi_passage *p, int jobs,
+                               const char *fn, size_t index, ttbi_passage_result *out,
                                ttbi_calibration_result *r, ttbi_error *err)
 {
     passage_overrides o;
-    if (p->record == NULL) return passage_error(p, c->n_passages + 1, err, "record is NULL");
+    if (p->record == NULL) return passage_error(fn, p, index, err, "record is NULL");
     if (!isfinite(p->temperature_C))
-        return passage_error(p, c->n_passages + 1, err, "the temperature is not finite");
-    TRY(build_overrides(c, p, &o, err));
+        return passage_error(fn, p, index, err, "the temperature is not finite");
+    if (p->n_axles > 0 && (p->axle_x_m == NULL || p->axle_load_N == NULL))
+        return passage_error(fn, p, index, err, "axle_x_m or axle_load_N is NULL");
+    build_overrides(c, p, &o);
     ttbi_fit_key keys[TTBI_FIT_MAX_KEYS];
     for (size_t k = 0; k < c->n_keys; k++)
         keys[k] = (ttbi_fit_key){.key = c->keys[k], .lo = c->lo[k], .hi = c->hi[k]};
     ttbi_calibration_spec spec = {.size = sizeof spec, .case_path = c->case_path,
                                   .case_yaml = c->case_yaml, .case_yaml_len = c->case_yaml_len,
                                   .overrides = o.all, .n_overrides = o.n, .keys = keys,
-                                  .n_keys = c->n_keys, .record = p->record, .jobs = c->jobs,
+                                  .n_keys = c->n_keys, .record = p->record,
+                                  .jobs = jobs > 0 ? jobs : c->jobs,
                                   .max_iterations = c->max_iterations};
     char *train_yaml = NULL;
     if (p->n_axles > 0) {
@@ -382,35 +390,126 @@ static ttbi_status fit_passage(ttbi_campaign *c, const ttbi_passage *p, ttbi_pas
     }
     free(train_yaml);
     TRY(st);
-    out->index = c->n_passages + 1;
     fill_fit(r, out);
-    TRY(record_passage(c, p->temperature_C, out, err));
+    return TTBI_OK;
+}
+
+/* The fit of p (from fit_passage) as the campaign's next passage: refused when it did not
+ * start where the campaign's next passage starts (a fit made ahead of its turn during the
+ * reference period), so that recording gives what fitting in turn would. */
+static ttbi_status record_passage(ttbi_campaign *c, const ttbi_passage *p, const char *fn,
+                                  ttbi_passage_result *out, ttbi_error *err)
+{
+    size_t index = c->n_passages + 1;
+    if (!isfinite(p->temperature_C))
+        return passage_error(fn, p, index, err, "the temperature is not finite");
+    if (out->n_keys != c->n_keys)
+        return passage_error(fn, p, index, err, "the result is not a fit of this campaign's "
+                             "keys (from ttbi_campaign_fit)");
+    for (size_t k = 0; k < c->n_keys; k++) {
+        double start = start_value(c, k, p->temperature_C);
+        if (out->fitted[k].initial != start) {
+            char what[320];
+            snprintf(what, sizeof what, "its fit started %s at %.17g, but the campaign's next "
+                     "passage starts at %.17g; expected its fit made after the passages before "
+                     "it were recorded (during the reference period each fit starts from the "
+                     "previous one's)", c->keys[k], out->fitted[k].initial, start);
+            return passage_error(fn, p, index, err, what);
+        }
+    }
+    out->index = index;
+    memset(out->law_value, 0, sizeof out->law_value);
+    memset(out->z, 0, sizeof out->z);
+    memset(out->ewma, 0, sizeof out->ewma);
+    memset(out->limit, 0, sizeof out->limit);
+    memset(out->beyond, 0, sizeof out->beyond);
+    out->charted = out->alarm = 0;
+    out->first_alarm = 0;
+    TRY(chart_passage(c, p->temperature_C, out, err));
     for (size_t k = 0; k < c->n_keys; k++) c->start[k] = out->fitted[k].value;
     /* the first alarm of the campaign so far, also during a passage inside the limits */
     if (out->charted) TRY(ttbi_campaign_alarm(c, &out->first_alarm, NULL, err));
     return TTBI_OK;
 }
 
+/* ttbi_campaign_fit and ttbi_campaign_add_passage: the checks of the call, the result set up. */
+static ttbi_status passage_call(const ttbi_campaign *c, const ttbi_passage *passage,
+                                const ttbi_passage_result *out, const char *out_name,
+                                const char *fn, ttbi_passage *p, ttbi_passage_result *result,
+                                ttbi_error *err)
+{
+    error_clear(err);
+    TRY(api_require(c, fn, "c", err));
+    TRY(API_STRUCT_CHECK(ttbi_passage, passage, fn, err));
+    TRY(api_struct_check(out, API_MIN_ttbi_passage_result, sizeof(ttbi_passage_result), fn,
+                         out_name, "ttbi_passage_result", err));
+    api_struct_copy_in(p, sizeof *p, passage);
+    memset(result, 0, sizeof *result);
+    result->size = sizeof *result;
+    return TTBI_OK;
+}
+
+/* fit_passage in the C numeric locale (the numbers of the passage's case and overrides). */
+static ttbi_status fit_in_c_locale(const ttbi_campaign *c, const ttbi_passage *p, int jobs,
+                                   const char *fn, size_t index, ttbi_passage_result *result,
+                                   ttbi_error *err)
+{
+    ttbi_calibration_result r = {.size = sizeof r};
+    c_numeric_scope scope;
+    TRY(c_numeric_scope_enter(&scope, err));
+    ttbi_status status = fit_passage(c, p, jobs, fn, index, result, &r, err);
+    c_numeric_scope_leave(&scope);
+    ttbi_calibration_result_free(&r);
+    return status;
+}
+
+ttbi_status ttbi_campaign_fit(const ttbi_campaign *c, const ttbi_passage *passage, int jobs,
+                              ttbi_passage_result *out, ttbi_error *err)
+{
+    const char *fn = "ttbi_campaign_fit";
+    ttbi_passage p;
+    ttbi_passage_result result;
+    TRY(passage_call(c, passage, out, "out", fn, &p, &result, err));
+    if (jobs < 0) {
+        error_set(err, NULL, 0, 0, "%s: jobs is %d; expected 0 (the campaign's) or more", fn,
+                  jobs);
+        return TTBI_ERR_INPUT;
+    }
+    ttbi_status status = fit_in_c_locale(c, &p, jobs, fn, 0, &result, err);
+    api_struct_copy_out(out, &result, out->size);
+    return status;
+}
+
+ttbi_status ttbi_campaign_record(ttbi_campaign *c, const ttbi_passage *passage,
+                                 ttbi_passage_result *result, ttbi_error *err)
+{
+    const char *fn = "ttbi_campaign_record";
+    ttbi_passage p;
+    ttbi_passage_result r;
+    TRY(passage_call(c, passage, result, "result", fn, &p, &r, err));
+    api_struct_copy_in(&r, sizeof r, result);
+    ttbi_status status = record_passage(c, &p, fn, &r, err);
+    if (status == TTBI_OK) api_struct_copy_out(result, &r, result->size);
+    return status;
+}
+
 ttbi_status ttbi_campaign_add_passage(ttbi_campaign *c, const ttbi_passage *passage,
                                       ttbi_passage_result *out, ttbi_error *err)
 {
-    error_clear(err);
-    TRY(api_require(c, "ttbi_campaign_add_passage", "c", err));
-    TRY(API_STRUCT_CHECK(ttbi_passage, passage, "ttbi_campaign_add_passage", err));
-    TRY(API_STRUCT_CHECK(ttbi_passage_result, out, "ttbi_campaign_add_passage", err));
+    const char *fn = "ttbi_campaign_add_passage";
     ttbi_passage p;
-    api_struct_copy_in(&p, sizeof p, passage);
     ttbi_passage_result result;
-    memset(&result, 0, sizeof result);
-    result.size = sizeof result;
-    ttbi_calibration_result r = {.size = sizeof r};
-    c_numeric_scope scope; /* the numbers of the passage's case and overrides */
-    TRY(c_numeric_scope_enter(&scope, err));
-    ttbi_status status = fit_passage(c, &p, &result, &r, err);
-    c_numeric_scope_leave(&scope);
-    ttbi_calibration_result_free(&r);
+    TRY(passage_call(c, passage, out, "out", fn, &p, &result, err));
+    size_t index = c->n_passages + 1;
+    ttbi_status status = fit_in_c_locale(c, &p, 0, fn, index, &result, err);
+    if (status == TTBI_OK) status = record_passage(c, &p, fn, &result, err);
     api_struct_copy_out(out, &result, out->size);
     return status;
+}
+
+int ttbi_campaign_fits_independent(const ttbi_campaign *c)
+{
+    return c != NULL && (c->cold_start || (!c->previous_start && c->n_passages >= c->n_reference));
 }
 
 size_t ttbi_campaign_passage_count(const ttbi_campaign *c)
