@@ -123,8 +123,8 @@ deps:
 # Only the ttbi_* functions of ttbi.h (TTBI_API) are exported from libttbi.so.
 $(LIB_OBJ): ALL_CFLAGS += -fvisibility=hidden
 
-# Open MPI for `ttbi sweep --mpi`: only the command line compiles against it and links it
-$(BUILD)/obj/cli/cli_sweep_mpi.o: ALL_CFLAGS += $(MPI_CFLAGS)
+# Open MPI for `ttbi sweep --mpi` and `ttbi passages --mpi`: only the command line compiles against it and links it
+$(BUILD)/obj/cli/cli_sweep_mpi.o $(BUILD)/obj/cli/cli_passages_mpi.o: ALL_CFLAGS += $(MPI_CFLAGS)
 
 $(BUILD)/obj/%.o: src/%.c
 	@mkdir -p $(dir $@)
@@ -219,6 +219,7 @@ bench: all $(BUILD)/bench/ttbi_bench
 	  $(if $(findstring --quick,$(BENCH_ARGS)),quick,); fi
 	@sh tests/bench/modes_bench.sh $(BUILD)/bench/report.txt
 	@sh tests/bench/modal_bench.sh $(BUILD)/bench/report.txt
+	@sh tests/bench/passages_bench.sh $(BUILD)/bench/report.txt
 
 -include $(BENCH_OBJ:.o=.d)
 

@@ -17,15 +17,16 @@ const char *cli_binary(void)
     return bin != NULL && bin[0] != '\0' ? bin : "./build/ttbi";
 }
 
-/* Run with the redirections given (%s: the capture file). */
-static int run_captured(const char *args, const char *redirect, char *buf, size_t n)
+/* Run `PREFIX CLI ARGS` with the redirections given (%s: the capture file). */
+static int run_captured(const char *prefix, const char *args, const char *redirect, char *buf,
+                        size_t n)
 {
     char cmd[2048], path[] = "/tmp/ttbi_cli_err_XXXXXX", tail[128];
     int fd = mkstemp(path);
     if (fd < 0) return -1;
     close(fd);
     snprintf(tail, sizeof tail, redirect, path);
-    snprintf(cmd, sizeof cmd, "%s %s %s", cli_binary(), args, tail);
+    snprintf(cmd, sizeof cmd, "%s %s %s %s", prefix, cli_binary(), args, tail);
     int status = system(cmd);
     if (cli_read_file(path, buf, n) != 0 && n > 0) buf[0] = '\0';
     remove(path);
@@ -36,12 +37,23 @@ static int run_captured(const char *args, const char *redirect, char *buf, size_
 
 int cli_run(const char *args, char *err, size_t n)
 {
-    return run_captured(args, ">/dev/null 2>'%s'", err, n);
+    return run_captured("", args, ">/dev/null 2>'%s'", err, n);
 }
 
 int cli_run_output(const char *args, char *out, size_t n)
 {
-    return run_captured(args, ">'%s' 2>&1", out, n);
+    return run_captured("", args, ">'%s' 2>&1", out, n);
+}
+
+int cli_run_mpi(int n_ranks, const char *args, char *out, size_t n)
+{
+    char prefix[512];
+    /* under make asan the ranks run the instrumented CLI without leak checking: Open MPI's
+     * plugins leak at exit */
+    snprintf(prefix, sizeof prefix, "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+             "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" OMPI_MCA_btl=self,vader "
+             "mpirun --oversubscribe -np %d", n_ranks);
+    return run_captured(prefix, args, ">'%s' 2>&1", out, n);
 }
 
 int cli_read_file(const char *path, char *buf, size_t n)

@@ -13,6 +13,8 @@ const char *cli_binary(void);
 int cli_run(const char *args, char *err, size_t n);
 /* The same, stdout and stderr both into out. */
 int cli_run_output(const char *args, char *out, size_t n);
+/* `mpirun -np n_ranks CLI ARGS` (oversubscribed, shared memory), stdout and stderr into out. */
+int cli_run_mpi(int n_ranks, const char *args, char *out, size_t n);
 /* The whole of a text file into buf (size n, NUL-terminated); 0, or -1 if it cannot be read. */
 int cli_read_file(const char *path, char *buf, size_t n);
 /* Does DIR/NAME exist? */

@@ -7,6 +7,7 @@
  * back through ttbi_campaign alone (the host keeps no file but the state file).
  */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -167,13 +168,18 @@ static ttbi_campaign_spec spec_of(int cold_start)
                                 .n_reference = N_REFERENCE, .cold_start = cold_start, .jobs = 1};
 }
 
-static void add(ttbi_campaign *c, int i, ttbi_passage_result *r)
+static ttbi_passage passage_of(int i)
 {
     const passage_data *p = &passages[i];
-    ttbi_passage in = {.size = sizeof in, .id = "synthetic", .time = i,
-                       .temperature_C = p->temperature_C, .n_axles = N_AXLES,
-                       .axle_x_m = axle_x_m, .axle_load_N = p->load_N,
-                       .speed_m_s = p->speed_m_s, .record = &p->record};
+    return (ttbi_passage){.size = sizeof(ttbi_passage), .id = "synthetic", .time = i,
+                          .temperature_C = p->temperature_C, .n_axles = N_AXLES,
+                          .axle_x_m = axle_x_m, .axle_load_N = p->load_N,
+                          .speed_m_s = p->speed_m_s, .record = &p->record};
+}
+
+static void add(ttbi_campaign *c, int i, ttbi_passage_result *r)
+{
+    ttbi_passage in = passage_of(i);
     *r = (ttbi_passage_result){.size = sizeof *r};
     ttbi_error err;
     check(ttbi_campaign_add_passage(c, &in, r, &err), &err);
@@ -287,6 +293,74 @@ static void without_compensation_the_loss_is_missed(void **state)
                   s.regression.sigma_ref, t.first_alarm);
     /* no false alarm before the loss, but none within 3 passages of it either: a miss */
     assert_true(t.first_alarm == 0 || t.first_alarm > LOSS_FROM + 2);
+}
+
+/* Passages 31–60 fitted four at a time on threads by ttbi_campaign_fit (the law's starts do not
+ * depend on one another) from the state saved after passage 30, recorded in order: the same
+ * results, bit for bit, as ttbi_campaign_add_passage of each in turn (warm[]).  During the
+ * reference period a fit made ahead of its turn started from the wrong place: refused. */
+typedef struct {
+    const ttbi_campaign *c;
+    int first, step;
+    ttbi_passage_result *out;
+    ttbi_status status;
+} fit_thread;
+
+static void *fit_every_step(void *user)
+{
+    fit_thread *t = user;
+    ttbi_error err;
+    for (int i = t->first; i < N_PASSAGES && t->status == TTBI_OK; i += t->step) {
+        ttbi_passage p = passage_of(i);
+        t->out[i] = (ttbi_passage_result){.size = sizeof t->out[i]};
+        t->status = ttbi_campaign_fit(t->c, &p, 1, &t->out[i], &err);
+    }
+    return NULL;
+}
+
+static void fits_at_once_are_recorded_as_in_turn(void **state)
+{
+    (void)state;
+    enum { N_THREADS = 4 };
+    char path[512];
+    snprintf(path, sizeof path, "%s/campaign.state", scratch_dir());
+    ttbi_error err;
+    ttbi_campaign *c = NULL;
+    ttbi_campaign_spec spec = spec_of(0);
+    check(ttbi_campaign_restore(path, &spec, &c, &err), &err);
+    assert_int_equal(ttbi_campaign_fits_independent(c), 1);
+    static ttbi_passage_result at_once[N_PASSAGES];
+    fit_thread t[N_THREADS];
+    pthread_t threads[N_THREADS];
+    for (int k = 0; k < N_THREADS; k++) {
+        t[k] = (fit_thread){.c = c, .first = SAVE_AFTER + k, .step = N_THREADS, .out = at_once};
+        assert_int_equal(pthread_create(&threads[k], NULL, fit_every_step, &t[k]), 0);
+    }
+    for (int k = 0; k < N_THREADS; k++) {
+        pthread_join(threads[k], NULL);
+        assert_int_equal(t[k].status, TTBI_OK);
+    }
+    for (int i = SAVE_AFTER; i < N_PASSAGES; i++) {
+        ttbi_passage p = passage_of(i);
+        assert_int_equal(at_once[i].charted, 0);
+        check(ttbi_campaign_record(c, &p, &at_once[i], &err), &err);
+        assert_memory_equal(&at_once[i], &warm[i], sizeof at_once[i]);
+    }
+    ttbi_campaign_free(c);
+
+    /* in the reference period the second passage starts from the first's fit */
+    check(ttbi_campaign_create(&spec, &c, &err), &err);
+    assert_int_equal(ttbi_campaign_fits_independent(c), 0);
+    ttbi_passage first = passage_of(0), second = passage_of(1);
+    ttbi_passage_result r1 = {.size = sizeof r1}, r2 = {.size = sizeof r2};
+    check(ttbi_campaign_fit(c, &first, 0, &r1, &err), &err);
+    check(ttbi_campaign_fit(c, &second, 0, &r2, &err), &err);
+    check(ttbi_campaign_record(c, &first, &r1, &err), &err);
+    assert_memory_equal(&r1, &warm[0], sizeof r1);
+    assert_int_equal(ttbi_campaign_record(c, &second, &r2, &err), TTBI_ERR_INPUT);
+    assert_non_null(strstr(err.message, "passage 2 (synthetic): its fit started"));
+    assert_int_equal(ttbi_campaign_passage_count(c), 1);
+    ttbi_campaign_free(c);
 }
 
 /* Passages 31–60 from the state saved after passage 30, started three ways: cold (the case's
@@ -540,6 +614,78 @@ static void write_text(const char *path, const char *text)
     fclose(f);
 }
 
+/* The same campaign on three MPI ranks, and resumed: a campaign file of the shipped case whose
+ * index first has 30 passages (the reference period and 5 more) run without --mpi, then all
+ * 60 run on three ranks into the same directory (the first 30 skipped): passages.csv,
+ * trend.yaml (but its first line, the campaign's name) and the state are byte for byte those of
+ * one run of 1–60 passage after the other (the_shipped_campaign_by_the_command's cli/). */
+static void assert_same_files(const char *a, const char *b, const char *name, int from_line)
+{
+    static char one[1 << 16], two[1 << 16];
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s/%s", scratch_dir(), a, name);
+    assert_int_equal(cli_read_file(path, one, sizeof one), 0);
+    snprintf(path, sizeof path, "%s/%s/%s", scratch_dir(), b, name);
+    assert_int_equal(cli_read_file(path, two, sizeof two), 0);
+    const char *x = one, *y = two;
+    for (int line = 1; line < from_line; line++) {
+        x = strchr(x, '\n') + 1;
+        y = strchr(y, '\n') + 1;
+    }
+    assert_string_equal(x, y);
+}
+
+static void mpi_ranks_and_a_resumed_campaign(void **state)
+{
+    (void)state;
+    char cwd[512], path[1024], text[2048], args[2048], out[16384];
+    assert_non_null(getcwd(cwd, sizeof cwd));
+    snprintf(args, sizeof args, "passages cases/monitoring/campaign.yaml -o %s/mpi --mpi",
+             scratch_dir());
+    int rc = cli_run_mpi(3, args, out, sizeof out);
+    if (rc != 0) fail_msg("mpirun exit %d:\n%s", rc, out);
+    assert_non_null(strstr(out, "60 passages to fit, 3 MPI ranks"));
+    assert_same_files("cli", "mpi", "passages.csv", 1);
+    assert_same_files("cli", "mpi", "trend.yaml", 1);
+    assert_same_files("cli", "mpi", "campaign.state", 1);
+
+    /* the index with each passage's files named from here: the shipped one's first 31 lines
+     * (header and 30 passages), then all of it */
+    static char shipped[1 << 16], index[1 << 17];
+    assert_int_equal(cli_read_file("cases/monitoring/passages.csv", shipped, sizeof shipped), 0);
+    size_t len = 0, lines = 0, cut = 0;
+    for (const char *at = shipped; *at != '\0'; at++) {
+        if (*at == ',' && (!strncmp(at + 1, "axles/", 6) || !strncmp(at + 1, "records/", 8)))
+            len += (size_t)snprintf(index + len, sizeof index - len, ",%s/cases/monitoring/", cwd);
+        else index[len++] = *at;
+        if (*at == '\n' && ++lines == 31) cut = len;
+    }
+    index[len] = '\0';
+    assert_int_equal(lines, 61);
+    char saved = index[cut];
+    index[cut] = '\0';
+    snprintf(path, sizeof path, "%s/resumed.csv", scratch_dir());
+    write_text(path, index);
+    snprintf(path, sizeof path, "%s/resumed.yaml", scratch_dir());
+    snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
+             "bridge.stiffness_factor, lo: 0.5, hi: 2.0}]\nreference_passages: 25\n"
+             "temperature_law: choose\npassages: resumed.csv\n", cwd);
+    write_text(path, text);
+    snprintf(args, sizeof args, "%s -o %s/resumed", path, scratch_dir());
+    assert_int_equal(run_command(args), 0);
+    index[cut] = saved;
+    snprintf(path, sizeof path, "%s/resumed.csv", scratch_dir());
+    write_text(path, index);
+    snprintf(args, sizeof args, "passages %s/resumed.yaml -o %s/resumed --mpi", scratch_dir(),
+             scratch_dir());
+    rc = cli_run_mpi(3, args, out, sizeof out);
+    if (rc != 0) fail_msg("mpirun exit %d:\n%s", rc, out);
+    assert_non_null(strstr(out, "30 passages to fit, 3 MPI ranks"));
+    assert_same_files("cli", "resumed", "passages.csv", 1);
+    assert_same_files("cli", "resumed", "trend.yaml", 2);
+    assert_same_files("cli", "resumed", "campaign.state", 1);
+}
+
 static void bad_campaigns_and_a_failing_passage(void **state)
 {
     (void)state;
@@ -597,11 +743,13 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(campaign_follows_the_stiffness_and_alarms_on_the_loss),
         cmocka_unit_test(without_compensation_the_loss_is_missed),
+        cmocka_unit_test(fits_at_once_are_recorded_as_in_turn),
         cmocka_unit_test(three_starts_fit_the_same_values),
         cmocka_unit_test(a_passage_with_fatigue_has_its_damage),
         cmocka_unit_test(too_short_a_reference_period_is_refused),
         cmocka_unit_test(a_passage_with_another_train),
         cmocka_unit_test(the_shipped_campaign_by_the_command),
+        cmocka_unit_test(mpi_ranks_and_a_resumed_campaign),
         cmocka_unit_test(bad_campaigns_and_a_failing_passage),
     };
     return cmocka_run_group_tests_name("passages", tests, setup, teardown);

@@ -127,14 +127,9 @@ static void test_workers_and_mpi_give_identical_tables(void **state)
     assert_int_equal(sweep(study, "j2", "-j 2", out, sizeof out), 0);
     assert_true(same_file("j1/sweep.csv", "j2/sweep.csv"));
     assert_true(same_file("j1/sweep_stats.csv", "j2/sweep_stats.csv"));
-    char cmd[1024];
-    /* under make asan the ranks run the instrumented CLI, without leak checking: Open MPI's
-     * plugins leak at exit (the -j runs above check the sweep's own memory) */
-    snprintf(cmd, sizeof cmd, "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-             "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" "
-             "OMPI_MCA_btl=self,vader mpirun --oversubscribe -np 2 %s sweep '%s' -o "
-             "'%s/mpi' --mpi", cli_binary(), study, scratch_dir());
-    int rc = shell(cmd, out, sizeof out);
+    char args[1024];
+    snprintf(args, sizeof args, "sweep '%s' -o '%s/mpi' --mpi", study, scratch_dir());
+    int rc = cli_run_mpi(2, args, out, sizeof out);
     if (rc != 0) fail_msg("mpirun exit %d:\n%s", rc, out);
     assert_true(same_file("j1/sweep.csv", "mpi/sweep.csv"));
     assert_true(same_file("j1/sweep_stats.csv", "mpi/sweep_stats.csv"));

@@ -1,14 +1,13 @@
 /*
- * cli_passages.c — `ttbi passages CAMPAIGN.yaml -o DIR` (README "Monitoring: the passage
- * runner"): the campaign file (base case, keys with bounds, reference period, index CSV) read
- * and checked before any run (exit 2, FILE:LINE:COLUMN); then every passage of the index, one
- * after the other (each fit warm-started: from the one before, after the reference period from
- * the temperature law's prediction), through ttbi_campaign: a row
- * of DIR/passages.csv per passage and the state DIR/campaign.state after it, so that a second
- * call skips the passages already in passages.csv and continues bit for bit; a passage whose
- * axle or record file is missing or malformed, or whose fit fails, is reported on its row and
- * stderr, the others go on, and the exit is 1.  At the end DIR/trend.yaml: each key's law, the
- * chart's limits and the first alarm.
+ * cli_passages.c — `ttbi passages CAMPAIGN.yaml -o DIR [-j N] [--mpi]` (README "Monitoring: the
+ * passage runner"): the campaign file (base case, keys with bounds, reference period, index
+ * CSV) read and checked before any run (exit 2, FILE:LINE:COLUMN); then every passage of the
+ * index through ttbi_campaign, each fit warm-started (from the one before, after the reference
+ * period from the temperature law's prediction): in turn, on -j threads (cli_passages_run.c) or
+ * on MPI ranks (cli_passages_mpi.c); the outputs and their resumption in cli_passages_output.c.
+ * A passage whose axle or record file is missing or malformed, or whose fit fails, is reported
+ * on its row and stderr, the others go on, and the exit is 1.  And `ttbi plot` of a campaign's
+ * DIR: fig_passages.png.
  */
 #include <errno.h>
 #include <math.h>
@@ -16,34 +15,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <yaml.h>
 
-#include "base/csv_table.h"
-#include "base/safe_file.h"
-#include "cli/cli.h"
+#include "cli/cli_passages.h"
 
-enum { MAX_PASSAGES = 100000, FIELD_MAX = 512, MAX_AXLES = 2048 };
+enum { MAX_PASSAGES = 100000 };
 
 #define INDEX_HEADER "id,time,temperature_C,axles_file,speed_km_h,record_file"
-
-typedef struct {
-    char id[FIELD_MAX], axles_file[FIELD_MAX], record_file[FIELD_MAX];
-    double time, temperature_C, speed_km_h;
-} index_row;
-
-typedef struct {
-    char path[1024], dir[1024];
-    char case_path[FIELD_MAX], index_path[FIELD_MAX], law[32];
-    char key_names[TTBI_FIT_MAX_KEYS][128];
-    ttbi_fit_key keys[TTBI_FIT_MAX_KEYS];
-    size_t n_keys;
-    long n_reference;
-    int cold_start;
-    int jobs;               /* -j: runs of a passage's fit at once (1 without -j) */
-    index_row *rows;
-    size_t n_rows;
-} campaign_file;
 
 __attribute__((format(printf, 4, 5))) static int located(const char *file, size_t line,
                                                         size_t column, const char *fmt, ...)
@@ -55,13 +33,6 @@ __attribute__((format(printf, 4, 5))) static int located(const char *file, size_
     fprintf(stderr, "\n");
     va_end(ap);
     return EXIT_BAD_INPUT;
-}
-
-/* A path of the campaign file relative to its directory. */
-static void relative(const campaign_file *c, const char *name, char *out, size_t size)
-{
-    if (name[0] == '/' || c->dir[0] == '\0') snprintf(out, size, "%s", name);
-    else snprintf(out, size, "%s/%s", c->dir, name);
 }
 
 /* ---- the campaign file --------------------------------------------------------------------- */
@@ -266,8 +237,8 @@ static int read_row(const char *path, size_t line_no, char *line, index_row *r)
 
 static int read_index(campaign_file *c)
 {
-    char path[1600], line[4 * FIELD_MAX];
-    relative(c, c->index_path, path, sizeof path);
+    char path[1600], line[4 * PASSAGES_FIELD_MAX];
+    passages_relative(c, c->index_path, path, sizeof path);
     FILE *f = fopen(path, "r");
     if (f == NULL) {
         fprintf(stderr, "%s: cannot open the passages index %s: %s\n", c->path, path,
@@ -305,209 +276,12 @@ static int read_index(campaign_file *c)
     return code;
 }
 
-/* ---- a passage ----------------------------------------------------------------------------- */
-
-typedef struct {
-    double x_m[MAX_AXLES], load_N[MAX_AXLES];
-    size_t n;
-} axle_table;
-
-static ttbi_status read_axles(const char *path, axle_table *a, ttbi_error *err)
-{
-    FILE *f = fopen(path, "r");
-    if (f == NULL) {
-        snprintf(err->message, sizeof err->message, "%.500s: cannot open the axles file: %s", path,
-                 strerror(errno));
-        return TTBI_ERR_IO;
-    }
-    csv_table t;
-    ttbi_status st = csv_table_open(&t, f, path, err);
-    if (st == TTBI_OK && (t.n_columns != 2 || strcmp(t.names[0], "x_m") ||
-                          strcmp(t.names[1], "load_N"))) {
-        snprintf(err->message, sizeof err->message, "%.500s:%ld:1: expected the header x_m,load_N",
-                 path, t.line);
-        st = TTBI_ERR_INPUT;
-    }
-    int got = 1;
-    a->n = 0;
-    while (st == TTBI_OK && (st = csv_table_next_row(&t, &got, err)) == TTBI_OK && got) {
-        if (a->n == MAX_AXLES) {
-            snprintf(err->message, sizeof err->message, "%.500s:%ld:1: more than %d axles", path,
-                     t.line, MAX_AXLES);
-            st = TTBI_ERR_INPUT;
-            break;
-        }
-        a->x_m[a->n] = t.row[0];
-        a->load_N[a->n++] = t.row[1];
-    }
-    if (st == TTBI_OK && a->n == 0) {
-        snprintf(err->message, sizeof err->message, "%.500s: no axles", path);
-        st = TTBI_ERR_INPUT;
-    }
-    csv_table_close(&t);
-    fclose(f);
-    return st;
-}
-
-static void print_number(FILE *f, double v)
-{
-    if (isfinite(v)) fprintf(f, "%.10g", v);
-    else fputs("nan", f);
-}
-
-static void write_header(FILE *f, const campaign_file *c)
-{
-    fputs("id,time,temperature_C,speed_km_h,status,runs,time_shift_s,predicted_rms_residual,"
-          "rms_residual,fit_quality_ok", f);
-    for (size_t k = 0; k < c->n_keys; k++)
-        fprintf(f, ",%s,%s_se,%s_law,%s_z,%s_ewma,%s_limit", c->key_names[k], c->key_names[k],
-                c->key_names[k], c->key_names[k], c->key_names[k], c->key_names[k]);
-    fputs(",measured_peak_0,predicted_peak_0,fitted_peak_0,alarm,first_alarm,damage\n", f);
-}
-
-static void write_row(FILE *f, const campaign_file *c, const index_row *r,
-                      const ttbi_passage_result *p, const char *status)
-{
-    fprintf(f, "%s,", r->id);
-    print_number(f, r->time);
-    fputc(',', f);
-    print_number(f, r->temperature_C);
-    fputc(',', f);
-    print_number(f, r->speed_km_h);
-    fprintf(f, ",%s,%ld,", status, p ? p->runs : 0L);
-    double v[] = {p ? p->time_shift_s : NAN, p ? p->predicted_rms_residual : NAN,
-                  p ? p->rms_residual : NAN};
-    for (int i = 0; i < 3; i++) print_number(f, v[i]), fputc(',', f);
-    fprintf(f, "%d", p ? p->fit_quality_ok : 0);
-    for (size_t k = 0; k < c->n_keys; k++) {
-        int ch = p && p->charted;
-        double w[] = {p ? p->fitted[k].value : NAN, p ? p->fitted[k].standard_error : NAN,
-                      ch ? p->law_value[k] : NAN, ch ? p->z[k] : NAN, ch ? p->ewma[k] : NAN,
-                      ch ? p->limit[k] : NAN};
-        for (int i = 0; i < 6; i++) fputc(',', f), print_number(f, w[i]);
-    }
-    double peaks[] = {p ? p->measured_peak[0] : NAN, p ? p->predicted_peak[0] : NAN,
-                      p ? p->fitted_peak[0] : NAN};
-    for (int i = 0; i < 3; i++) fputc(',', f), print_number(f, peaks[i]);
-    fprintf(f, ",%d,%zu,", p ? p->alarm : 0, p ? p->first_alarm : (size_t)0);
-    print_number(f, p ? p->damage : NAN);
-    fputc('\n', f);
-}
-
-/* One passage: its files read, its fit; *failed set when it could not be processed. */
-static void process(const campaign_file *c, ttbi_campaign *campaign, const index_row *r,
-                    FILE *out, int *failed)
-{
-    char path[1600];
-    ttbi_error err = {0};
-    axle_table *axles = calloc(1, sizeof *axles);
-    ttbi_record *record = NULL;
-    ttbi_status st = axles == NULL ? TTBI_ERR_NOMEM : TTBI_OK;
-    if (axles == NULL) snprintf(err.message, sizeof err.message, "out of memory: the axles");
-    if (st == TTBI_OK && r->axles_file[0] != '\0') {
-        relative(c, r->axles_file, path, sizeof path);
-        st = read_axles(path, axles, &err);
-    }
-    if (st == TTBI_OK) {
-        relative(c, r->record_file, path, sizeof path);
-        st = ttbi_record_load(path, &record, &err);
-    }
-    ttbi_passage_result res = {.size = sizeof res};
-    if (st == TTBI_OK) {
-        ttbi_passage p = {.size = sizeof p, .id = r->id, .time = r->time,
-                          .temperature_C = r->temperature_C, .n_axles = axles->n,
-                          .axle_x_m = axles->x_m, .axle_load_N = axles->load_N,
-                          .speed_m_s = r->speed_km_h / 3.6, .record = record};
-        st = ttbi_campaign_add_passage(campaign, &p, &res, &err);
-    }
-    ttbi_record_free(record);
-    free(axles);
-    if (st != TTBI_OK) {
-        char msg[1700];
-        ttbi_error_format(&err, msg, sizeof msg);
-        fprintf(stderr, "ttbi: passage %s failed: %s\n", r->id, msg);
-        write_row(out, c, r, NULL, "failed");
-        *failed = 1;
-        return;
-    }
-    write_row(out, c, r, &res, "ok");
-    fprintf(stderr, "passage %s: %s = %.6g, %ld runs%s\n", r->id, c->key_names[0],
-            res.fitted[0].value, res.runs, res.alarm ? ", ALARM" : "");
-}
-
-/* ---- the outputs --------------------------------------------------------------------------- */
-
-static int write_trend(const campaign_file *c, ttbi_campaign *campaign, const char *dir)
-{
-    ttbi_error err = {0};
-    safe_file f;
-    if (safe_file_open(&f, dir, "trend.yaml", &err) != TTBI_OK) {
-        fprintf(stderr, "ttbi: %s\n", err.message);
-        return EXIT_RUN_FAILED;
-    }
-    size_t first = 0;
-    ttbi_campaign_alarm(campaign, &first, NULL, &err);
-    fprintf(f.file, "campaign: %s\npassages: %zu\nreference_passages: %ld\n", c->path,
-            ttbi_campaign_passage_count(campaign), c->n_reference);
-    fprintf(f.file, "first_alarm: %zu\n", first);
-    if (first > 0 && first <= c->n_rows)
-        fprintf(f.file, "first_alarm_id: \"%s\"\n", c->rows[first - 1].id);
-    fprintf(f.file, "keys:\n");
-    for (size_t k = 0; k < c->n_keys; k++) {
-        ttbi_campaign_trend t = {.size = sizeof t};
-        if (ttbi_campaign_trend_of(campaign, k, &t, &err) != TTBI_OK) {
-            fprintf(f.file, "  - {key: %s, law: none yet}\n", c->key_names[k]);
-            continue;
-        }
-        fprintf(f.file, "  - key: %s\n    law: %s\n    coefficients: [%.10g, %.10g, %.10g]\n"
-                "    standard_errors: [%.6g, %.6g, %.6g]\n    sigma_ref: %.6g\n"
-                "    reference_temperature_C: [%.6g, %.6g]\n    f_p_value: %.6g\n"
-                "    ewma: {lambda: %g, arl0_passages: %g, L: %.6g, limit: %.6g, last: %.6g}\n"
-                "    first_alarm: %zu\n", t.key, t.law, t.coefficient[0], t.coefficient[1],
-                t.coefficient[2], t.standard_error[0], t.standard_error[1], t.standard_error[2],
-                t.sigma_ref, t.temperature_min_C, t.temperature_max_C, t.f_p_value, t.lambda,
-                t.arl0_passages, t.L, t.limit, t.ewma, t.first_alarm);
-    }
-    if (safe_file_commit(&f, &err) != TTBI_OK) {
-        fprintf(stderr, "ttbi: %s\n", err.message);
-        return EXIT_RUN_FAILED;
-    }
-    return EXIT_OK;
-}
-
-/* Whether passage id has its row in DIR/passages.csv already (a resumed campaign). */
-static int already_done(const char *csv, const char *id)
-{
-    FILE *f = fopen(csv, "r");
-    char line[8192];
-    int found = 0;
-    size_t len = strlen(id);
-    if (f == NULL) return 0;
-    while (!found && fgets(line, sizeof line, f)) found = !strncmp(line, id, len) && line[len] == ',';
-    fclose(f);
-    return found;
-}
-
-/* The campaign's spec (base: room for the case's path). */
-static ttbi_campaign_spec spec_of(const campaign_file *c, char *base, size_t size)
-{
-    relative(c, c->case_path, base, size);
-    const int law = !strcmp(c->law, "none") ? TTBI_TEMPERATURE_LAW_NONE
-                  : !strcmp(c->law, "linear") ? TTBI_TEMPERATURE_LAW_LINEAR
-                  : !strcmp(c->law, "bilinear") ? TTBI_TEMPERATURE_LAW_BILINEAR
-                                                : TTBI_TEMPERATURE_LAW_CHOOSE;
-    return (ttbi_campaign_spec){.size = sizeof(ttbi_campaign_spec), .case_path = base,
-                                .keys = c->keys, .n_keys = c->n_keys,
-                                .n_reference = (size_t)c->n_reference, .temperature_law = law,
-                                .cold_start = c->cold_start, .jobs = c->jobs};
-}
-
 /* The campaign made once before the output directory is touched: its errors (keys, bounds, a
  * reference period too short for the law) are bad input found up front. */
 static int check_spec(const campaign_file *c)
 {
     char base[1600];
-    ttbi_campaign_spec spec = spec_of(c, base, sizeof base);
+    ttbi_campaign_spec spec = passages_spec(c, base, sizeof base);
     ttbi_campaign *campaign = NULL;
     ttbi_error err = {0};
     if (ttbi_campaign_create(&spec, &campaign, &err) == TTBI_OK) {
@@ -520,45 +294,15 @@ static int check_spec(const campaign_file *c)
     return EXIT_BAD_INPUT;
 }
 
+/* The campaign into DIR (locked), passage after passage or -j fits at once. */
 static int run_campaign(const campaign_file *c, const char *dir)
 {
-    char base[1600], state[1200], csv[1200];
-    ttbi_campaign_spec spec = spec_of(c, base, sizeof base);
-    snprintf(state, sizeof state, "%s/campaign.state", dir);
-    snprintf(csv, sizeof csv, "%s/passages.csv", dir);
-    ttbi_campaign *campaign = NULL;
-    ttbi_error err = {0};
-    struct stat st;
-    int resumed = stat(state, &st) == 0 && stat(csv, &st) == 0;
-    ttbi_status s = resumed ? ttbi_campaign_restore(state, &spec, &campaign, &err)
-                            : ttbi_campaign_create(&spec, &campaign, &err);
-    if (s != TTBI_OK) {
-        char msg[1700];
-        ttbi_error_format(&err, msg, sizeof msg);
-        fprintf(stderr, "%s: %s\n", c->path, msg);
-        return EXIT_BAD_INPUT;
-    }
-    FILE *out = fopen(csv, resumed ? "a" : "w");
-    if (out == NULL) {
-        fprintf(stderr, "ttbi: cannot write %s: %s\n", csv, strerror(errno));
-        ttbi_campaign_free(campaign);
-        return EXIT_RUN_FAILED;
-    }
-    if (!resumed) write_header(out, c);
-    int failed = 0, code = EXIT_OK;
-    for (size_t i = 0; i < c->n_rows && code == EXIT_OK; i++) {
-        if (resumed && already_done(csv, c->rows[i].id)) continue;
-        process(c, campaign, &c->rows[i], out, &failed);
-        fflush(out);
-        if (ttbi_campaign_save(campaign, state, &err) != TTBI_OK) {
-            fprintf(stderr, "ttbi: %s\n", err.message);
-            code = EXIT_RUN_FAILED;
-        }
-    }
-    if (fclose(out) != 0) code = EXIT_RUN_FAILED;
-    if (code == EXIT_OK) code = write_trend(c, campaign, dir);
-    ttbi_campaign_free(campaign);
-    return code == EXIT_OK && failed ? EXIT_RUN_FAILED : code;
+    passages_output o;
+    size_t *todo = NULL, n_todo = 0;
+    int code = passages_open(c, dir, &o, &todo, &n_todo);
+    if (code == EXIT_OK) code = passages_run_local(c, &o, todo, n_todo);
+    free(todo);
+    return passages_close(c, dir, &o, code);
 }
 
 /* ---- the figures -------------------------------------------------------------------------- */
@@ -596,30 +340,35 @@ int cli_passages(int argc, char **argv)
 {
     const char *path = NULL, *dir = NULL;
     long jobs = 1;
+    int mpi = 0;
     for (int i = 0; i < argc; i++) {
         char *end = NULL;
         if (!strcmp(argv[i], "-o") && i + 1 < argc) dir = argv[++i];
+        else if (!strcmp(argv[i], "--mpi")) mpi = 1;
         else if (!strcmp(argv[i], "-j") && i + 1 < argc) {
             jobs = strtol(argv[++i], &end, 10);
             if (*end != '\0' || jobs < 1 || jobs > 4096)
-                return fprintf(stderr, "ttbi passages: -j %s: expected a whole number of runs "
-                               "at once, 1 to 4096\n", argv[i]), EXIT_BAD_INPUT;
+                return fprintf(stderr, "ttbi passages: -j %s: expected a whole number of fits "
+                               "or runs at once, 1 to 4096\n", argv[i]), EXIT_BAD_INPUT;
         } else if (path == NULL && argv[i][0] != '-') path = argv[i];
         else return fprintf(stderr, "ttbi passages: unexpected argument %s; expected "
-                            "CAMPAIGN.yaml -o DIR [-j N]\n", argv[i]), EXIT_BAD_INPUT;
+                            "CAMPAIGN.yaml -o DIR [-j N] [--mpi]\n", argv[i]), EXIT_BAD_INPUT;
     }
     if (path == NULL || dir == NULL)
-        return fprintf(stderr, "usage: ttbi passages CAMPAIGN.yaml -o DIR [-j N]\n"),
+        return fprintf(stderr, "usage: ttbi passages CAMPAIGN.yaml -o DIR [-j N] [--mpi]\n"),
                EXIT_BAD_INPUT;
     campaign_file c = {.jobs = (int)jobs};
     int code = read_campaign(path, &c);
     if (code == EXIT_OK) code = read_index(&c);
     if (code == EXIT_OK) code = check_spec(&c);
-    dir_lock lock;
-    if (code == EXIT_OK) code = cli_lock_output_dir(dir, &lock);
-    if (code == EXIT_OK) {
-        code = run_campaign(&c, dir);
-        dir_lock_release(&lock);
+    if (code == EXIT_OK && mpi) code = passages_run_mpi(&c, dir);
+    else if (code == EXIT_OK) {
+        dir_lock lock;
+        code = cli_lock_output_dir(dir, &lock);
+        if (code == EXIT_OK) {
+            code = run_campaign(&c, dir);
+            dir_lock_release(&lock);
+        }
     }
     free(c.rows);
     return code;

@@ -1,0 +1,211 @@
+/*
+ * cli_passages_output.c — the outputs of `ttbi passages` (README "Monitoring: the passage
+ * runner"): the campaign created, or restored from DIR/campaign.state when DIR has it and
+ * DIR/passages.csv (a resumed campaign skips the passages already in passages.csv and continues
+ * bit for bit); each passage recorded in the index's order: its row of passages.csv, then the
+ * state, so that a crash between the two drops only that passage on resume; at the end
+ * DIR/trend.yaml (each key's law, the chart's limits and the first alarm).
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "base/safe_file.h"
+#include "cli/cli_passages.h"
+
+void passages_relative(const campaign_file *c, const char *name, char *out, size_t size)
+{
+    if (name[0] == '/' || c->dir[0] == '\0') snprintf(out, size, "%s", name);
+    else snprintf(out, size, "%s/%s", c->dir, name);
+}
+
+ttbi_campaign_spec passages_spec(const campaign_file *c, char *base, size_t size)
+{
+    passages_relative(c, c->case_path, base, size);
+    const int law = !strcmp(c->law, "none") ? TTBI_TEMPERATURE_LAW_NONE
+                  : !strcmp(c->law, "linear") ? TTBI_TEMPERATURE_LAW_LINEAR
+                  : !strcmp(c->law, "bilinear") ? TTBI_TEMPERATURE_LAW_BILINEAR
+                                                : TTBI_TEMPERATURE_LAW_CHOOSE;
+    return (ttbi_campaign_spec){.size = sizeof(ttbi_campaign_spec), .case_path = base,
+                                .keys = c->keys, .n_keys = c->n_keys,
+                                .n_reference = (size_t)c->n_reference, .temperature_law = law,
+                                .cold_start = c->cold_start, .jobs = c->jobs};
+}
+
+static void print_number(FILE *f, double v)
+{
+    if (isfinite(v)) fprintf(f, "%.10g", v);
+    else fputs("nan", f);
+}
+
+static void write_header(FILE *f, const campaign_file *c)
+{
+    fputs("id,time,temperature_C,speed_km_h,status,runs,time_shift_s,predicted_rms_residual,"
+          "rms_residual,fit_quality_ok", f);
+    for (size_t k = 0; k < c->n_keys; k++)
+        fprintf(f, ",%s,%s_se,%s_law,%s_z,%s_ewma,%s_limit", c->key_names[k], c->key_names[k],
+                c->key_names[k], c->key_names[k], c->key_names[k], c->key_names[k]);
+    fputs(",measured_peak_0,predicted_peak_0,fitted_peak_0,alarm,first_alarm,damage\n", f);
+}
+
+static void write_row(FILE *f, const campaign_file *c, const index_row *r,
+                      const ttbi_passage_result *p, const char *status)
+{
+    fprintf(f, "%s,", r->id);
+    print_number(f, r->time);
+    fputc(',', f);
+    print_number(f, r->temperature_C);
+    fputc(',', f);
+    print_number(f, r->speed_km_h);
+    fprintf(f, ",%s,%ld,", status, p ? p->runs : 0L);
+    double v[] = {p ? p->time_shift_s : NAN, p ? p->predicted_rms_residual : NAN,
+                  p ? p->rms_residual : NAN};
+    for (int i = 0; i < 3; i++) print_number(f, v[i]), fputc(',', f);
+    fprintf(f, "%d", p ? p->fit_quality_ok : 0);
+    for (size_t k = 0; k < c->n_keys; k++) {
+        int ch = p && p->charted;
+        double w[] = {p ? p->fitted[k].value : NAN, p ? p->fitted[k].standard_error : NAN,
+                      ch ? p->law_value[k] : NAN, ch ? p->z[k] : NAN, ch ? p->ewma[k] : NAN,
+                      ch ? p->limit[k] : NAN};
+        for (int i = 0; i < 6; i++) fputc(',', f), print_number(f, w[i]);
+    }
+    double peaks[] = {p ? p->measured_peak[0] : NAN, p ? p->predicted_peak[0] : NAN,
+                      p ? p->fitted_peak[0] : NAN};
+    for (int i = 0; i < 3; i++) fputc(',', f), print_number(f, peaks[i]);
+    fprintf(f, ",%d,%zu,", p ? p->alarm : 0, p ? p->first_alarm : (size_t)0);
+    print_number(f, p ? p->damage : NAN);
+    fputc('\n', f);
+}
+
+/* Whether passage id has its row in DIR/passages.csv already (a resumed campaign). */
+static int already_done(const char *csv, const char *id)
+{
+    FILE *f = fopen(csv, "r");
+    char line[8192];
+    int found = 0;
+    size_t len = strlen(id);
+    if (f == NULL) return 0;
+    while (!found && fgets(line, sizeof line, f)) found = !strncmp(line, id, len) && line[len] == ',';
+    fclose(f);
+    return found;
+}
+
+int passages_open(const campaign_file *c, const char *dir, passages_output *o, size_t **todo,
+                  size_t *n_todo)
+{
+    char base[1600];
+    ttbi_campaign_spec spec = passages_spec(c, base, sizeof base);
+    snprintf(o->state_path, sizeof o->state_path, "%s/campaign.state", dir);
+    snprintf(o->csv_path, sizeof o->csv_path, "%s/passages.csv", dir);
+    o->campaign = NULL;
+    o->csv = NULL;
+    o->failed = 0;
+    *todo = NULL;
+    *n_todo = 0;
+    ttbi_error err = {0};
+    struct stat st;
+    int resumed = stat(o->state_path, &st) == 0 && stat(o->csv_path, &st) == 0;
+    ttbi_status s = resumed ? ttbi_campaign_restore(o->state_path, &spec, &o->campaign, &err)
+                            : ttbi_campaign_create(&spec, &o->campaign, &err);
+    if (s != TTBI_OK) {
+        char msg[PASSAGES_MESSAGE_MAX];
+        ttbi_error_format(&err, msg, sizeof msg);
+        fprintf(stderr, "%s: %s\n", c->path, msg);
+        return EXIT_BAD_INPUT;
+    }
+    *todo = malloc((c->n_rows ? c->n_rows : 1) * sizeof **todo);
+    if (*todo == NULL) {
+        fprintf(stderr, "ttbi: out of memory for the campaign's %zu passages\n", c->n_rows);
+        return EXIT_RUN_FAILED;
+    }
+    for (size_t i = 0; i < c->n_rows; i++)
+        if (!resumed || !already_done(o->csv_path, c->rows[i].id)) (*todo)[(*n_todo)++] = i;
+    o->csv = fopen(o->csv_path, resumed ? "a" : "w");
+    if (o->csv == NULL) {
+        fprintf(stderr, "ttbi: cannot write %s: %s\n", o->csv_path, strerror(errno));
+        return EXIT_RUN_FAILED;
+    }
+    if (!resumed) write_header(o->csv, c);
+    return EXIT_OK;
+}
+
+int passages_commit(const campaign_file *c, passages_output *o, const index_row *r,
+                    passage_fit *fit)
+{
+    ttbi_error err = {0};
+    if (fit->status == TTBI_OK) {
+        ttbi_passage p = {.size = sizeof p, .id = r->id, .time = r->time,
+                          .temperature_C = r->temperature_C};
+        fit->status = ttbi_campaign_record(o->campaign, &p, &fit->result, &err);
+        if (fit->status != TTBI_OK) ttbi_error_format(&err, fit->message, sizeof fit->message);
+    }
+    if (fit->status != TTBI_OK) {
+        fprintf(stderr, "ttbi: passage %s failed: %s\n", r->id, fit->message);
+        write_row(o->csv, c, r, NULL, "failed");
+        o->failed = 1;
+    } else {
+        write_row(o->csv, c, r, &fit->result, "ok");
+        fprintf(stderr, "passage %s: %s = %.6g, %ld runs%s\n", r->id, c->key_names[0],
+                fit->result.fitted[0].value, fit->result.runs, fit->result.alarm ? ", ALARM" : "");
+    }
+    if (fflush(o->csv) != 0) {
+        fprintf(stderr, "ttbi: cannot write %s: %s\n", o->csv_path, strerror(errno));
+        return EXIT_RUN_FAILED;
+    }
+    if (ttbi_campaign_save(o->campaign, o->state_path, &err) != TTBI_OK) {
+        fprintf(stderr, "ttbi: %s\n", err.message);
+        return EXIT_RUN_FAILED;
+    }
+    return EXIT_OK;
+}
+
+static int write_trend(const campaign_file *c, ttbi_campaign *campaign, const char *dir)
+{
+    ttbi_error err = {0};
+    safe_file f;
+    if (safe_file_open(&f, dir, "trend.yaml", &err) != TTBI_OK) {
+        fprintf(stderr, "ttbi: %s\n", err.message);
+        return EXIT_RUN_FAILED;
+    }
+    size_t first = 0;
+    ttbi_campaign_alarm(campaign, &first, NULL, &err);
+    fprintf(f.file, "campaign: %s\npassages: %zu\nreference_passages: %ld\n", c->path,
+            ttbi_campaign_passage_count(campaign), c->n_reference);
+    fprintf(f.file, "first_alarm: %zu\n", first);
+    if (first > 0 && first <= c->n_rows)
+        fprintf(f.file, "first_alarm_id: \"%s\"\n", c->rows[first - 1].id);
+    fprintf(f.file, "keys:\n");
+    for (size_t k = 0; k < c->n_keys; k++) {
+        ttbi_campaign_trend t = {.size = sizeof t};
+        if (ttbi_campaign_trend_of(campaign, k, &t, &err) != TTBI_OK) {
+            fprintf(f.file, "  - {key: %s, law: none yet}\n", c->key_names[k]);
+            continue;
+        }
+        fprintf(f.file, "  - key: %s\n    law: %s\n    coefficients: [%.10g, %.10g, %.10g]\n"
+                "    standard_errors: [%.6g, %.6g, %.6g]\n    sigma_ref: %.6g\n"
+                "    reference_temperature_C: [%.6g, %.6g]\n    f_p_value: %.6g\n"
+                "    ewma: {lambda: %g, arl0_passages: %g, L: %.6g, limit: %.6g, last: %.6g}\n"
+                "    first_alarm: %zu\n", t.key, t.law, t.coefficient[0], t.coefficient[1],
+                t.coefficient[2], t.standard_error[0], t.standard_error[1], t.standard_error[2],
+                t.sigma_ref, t.temperature_min_C, t.temperature_max_C, t.f_p_value, t.lambda,
+                t.arl0_passages, t.L, t.limit, t.ewma, t.first_alarm);
+    }
+    if (safe_file_commit(&f, &err) != TTBI_OK) {
+        fprintf(stderr, "ttbi: %s\n", err.message);
+        return EXIT_RUN_FAILED;
+    }
+    return EXIT_OK;
+}
+
+int passages_close(const campaign_file *c, const char *dir, passages_output *o, int code)
+{
+    if (o->csv != NULL && fclose(o->csv) != 0 && code == EXIT_OK) code = EXIT_RUN_FAILED;
+    o->csv = NULL;
+    if (code == EXIT_OK && o->campaign != NULL) code = write_trend(c, o->campaign, dir);
+    ttbi_campaign_free(o->campaign);
+    o->campaign = NULL;
+    return code == EXIT_OK && o->failed ? EXIT_RUN_FAILED : code;
+}

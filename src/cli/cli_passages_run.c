@@ -1,0 +1,204 @@
+/*
+ * cli_passages_run.c — the passages of `ttbi passages` fitted (README "Monitoring: the passage
+ * runner"): a passage's axle and record files read into a ttbi_passage and fitted by
+ * ttbi_campaign_fit; the passages in the index's order, one after the other while each fit
+ * starts from the one before (the reference period), then — with -j N — N fits at once on
+ * threads, each fit's runs one at a time, committed in the index's order as they finish (a
+ * window of a few fits per thread ahead of the oldest unfinished one).  The results are those
+ * of one passage after the other, byte for byte.
+ */
+#include <errno.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/csv_table.h"
+#include "cli/cli_passages.h"
+
+enum { MAX_AXLES = 2048, WINDOW_PER_THREAD = 4 };
+
+typedef struct {
+    double x_m[MAX_AXLES], load_N[MAX_AXLES];
+    size_t n;
+} axle_table;
+
+static ttbi_status read_axles(const char *path, axle_table *a, ttbi_error *err)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        snprintf(err->message, sizeof err->message, "%.500s: cannot open the axles file: %s", path,
+                 strerror(errno));
+        return TTBI_ERR_IO;
+    }
+    csv_table t;
+    ttbi_status st = csv_table_open(&t, f, path, err);
+    if (st == TTBI_OK && (t.n_columns != 2 || strcmp(t.names[0], "x_m") ||
+                          strcmp(t.names[1], "load_N"))) {
+        snprintf(err->message, sizeof err->message, "%.500s:%ld:1: expected the header x_m,load_N",
+                 path, t.line);
+        st = TTBI_ERR_INPUT;
+    }
+    int got = 1;
+    a->n = 0;
+    while (st == TTBI_OK && (st = csv_table_next_row(&t, &got, err)) == TTBI_OK && got) {
+        if (a->n == MAX_AXLES) {
+            snprintf(err->message, sizeof err->message, "%.500s:%ld:1: more than %d axles", path,
+                     t.line, MAX_AXLES);
+            st = TTBI_ERR_INPUT;
+            break;
+        }
+        a->x_m[a->n] = t.row[0];
+        a->load_N[a->n++] = t.row[1];
+    }
+    if (st == TTBI_OK && a->n == 0) {
+        snprintf(err->message, sizeof err->message, "%.500s: no axles", path);
+        st = TTBI_ERR_INPUT;
+    }
+    csv_table_close(&t);
+    fclose(f);
+    return st;
+}
+
+void passages_fit(const campaign_file *c, const ttbi_campaign *campaign, const index_row *r,
+                  int jobs, passage_fit *out)
+{
+    char path[1600];
+    ttbi_error err = {0};
+    axle_table *axles = calloc(1, sizeof *axles);
+    ttbi_record *record = NULL;
+    ttbi_status st = axles == NULL ? TTBI_ERR_NOMEM : TTBI_OK;
+    if (axles == NULL) snprintf(err.message, sizeof err.message, "out of memory: the axles");
+    if (st == TTBI_OK && r->axles_file[0] != '\0') {
+        passages_relative(c, r->axles_file, path, sizeof path);
+        st = read_axles(path, axles, &err);
+    }
+    if (st == TTBI_OK) {
+        passages_relative(c, r->record_file, path, sizeof path);
+        st = ttbi_record_load(path, &record, &err);
+    }
+    memset(out, 0, sizeof *out);
+    out->result.size = sizeof out->result;
+    if (st == TTBI_OK) {
+        ttbi_passage p = {.size = sizeof p, .id = r->id, .time = r->time,
+                          .temperature_C = r->temperature_C, .n_axles = axles->n,
+                          .axle_x_m = axles->x_m, .axle_load_N = axles->load_N,
+                          .speed_m_s = r->speed_km_h / 3.6, .record = record};
+        st = ttbi_campaign_fit(campaign, &p, jobs, &out->result, &err);
+    }
+    ttbi_record_free(record);
+    free(axles);
+    out->status = st;
+    if (st != TTBI_OK) ttbi_error_format(&err, out->message, sizeof out->message);
+}
+
+/* ---- fits at once on threads --------------------------------------------------------------- */
+
+typedef struct {
+    const campaign_file *c;
+    const ttbi_campaign *campaign;
+    const size_t *todo;
+    size_t n_todo, window;
+    size_t next;            /* the next position of todo to fit */
+    size_t committed;       /* positions before this one are committed */
+    int stop;               /* the outputs failed: fit nothing more */
+    passage_fit *slots;     /* position p in slots[p % window] */
+    int *done;
+    pthread_mutex_t lock;
+    pthread_cond_t changed;
+} fit_pool;
+
+static void *fit_worker(void *user)
+{
+    fit_pool *pool = user;
+    pthread_mutex_lock(&pool->lock);
+    for (;;) {
+        while (!pool->stop && pool->next < pool->n_todo &&
+               pool->next >= pool->committed + pool->window)
+            pthread_cond_wait(&pool->changed, &pool->lock);
+        if (pool->stop || pool->next >= pool->n_todo) break;
+        size_t position = pool->next++;
+        pthread_mutex_unlock(&pool->lock);
+        passage_fit *slot = &pool->slots[position % pool->window];
+        passages_fit(pool->c, pool->campaign, &pool->c->rows[pool->todo[position]], 1, slot);
+        pthread_mutex_lock(&pool->lock);
+        pool->done[position % pool->window] = 1;
+        pthread_cond_broadcast(&pool->changed);
+    }
+    pthread_mutex_unlock(&pool->lock);
+    return NULL;
+}
+
+/* The main thread: each position's fit, once it is there, committed in order. */
+static int commit_in_order(fit_pool *pool, passages_output *o)
+{
+    int code = EXIT_OK;
+    for (size_t position = 0; position < pool->n_todo && code == EXIT_OK; position++) {
+        size_t slot = position % pool->window;
+        pthread_mutex_lock(&pool->lock);
+        while (!pool->done[slot]) pthread_cond_wait(&pool->changed, &pool->lock);
+        pthread_mutex_unlock(&pool->lock);
+        code = passages_commit(pool->c, o, &pool->c->rows[pool->todo[position]],
+                               &pool->slots[slot]);
+        pthread_mutex_lock(&pool->lock);
+        pool->done[slot] = 0;
+        pool->committed = position + 1;
+        pool->stop |= code != EXIT_OK;
+        pthread_cond_broadcast(&pool->changed);
+        pthread_mutex_unlock(&pool->lock);
+    }
+    return code;
+}
+
+static int run_on_threads(const campaign_file *c, passages_output *o, const size_t *todo,
+                          size_t n_todo)
+{
+    size_t n_threads = (size_t)c->jobs < n_todo ? (size_t)c->jobs : n_todo;
+    fit_pool pool = {.c = c, .campaign = o->campaign, .todo = todo, .n_todo = n_todo,
+                     .window = WINDOW_PER_THREAD * n_threads};
+    pool.slots = calloc(pool.window, sizeof *pool.slots);
+    pool.done = calloc(pool.window, sizeof *pool.done);
+    pthread_t *threads = calloc(n_threads, sizeof *threads);
+    if (pool.slots == NULL || pool.done == NULL || threads == NULL) {
+        fprintf(stderr, "ttbi: out of memory for %zu fits at once\n", n_threads);
+        free(pool.slots), free(pool.done), free(threads);
+        return EXIT_RUN_FAILED;
+    }
+    pthread_mutex_init(&pool.lock, NULL);
+    pthread_cond_init(&pool.changed, NULL);
+    size_t started = 0;
+    while (started < n_threads && pthread_create(&threads[started], NULL, fit_worker, &pool) == 0)
+        started++;
+    int code = EXIT_RUN_FAILED;
+    if (started == 0) fprintf(stderr, "ttbi: cannot start a thread: %s\n", strerror(errno));
+    else code = commit_in_order(&pool, o);
+    pthread_mutex_lock(&pool.lock);
+    pool.stop = 1;
+    pthread_cond_broadcast(&pool.changed);
+    pthread_mutex_unlock(&pool.lock);
+    for (size_t t = 0; t < started; t++) pthread_join(threads[t], NULL);
+    pthread_cond_destroy(&pool.changed);
+    pthread_mutex_destroy(&pool.lock);
+    free(pool.slots), free(pool.done), free(threads);
+    return code;
+}
+
+int passages_run_local(const campaign_file *c, passages_output *o, const size_t *todo,
+                       size_t n_todo)
+{
+    int code = EXIT_OK;
+    size_t i = 0;
+    for (; i < n_todo && code == EXIT_OK; i++) {
+        if (c->jobs > 1 && ttbi_campaign_fits_independent(o->campaign)) break;
+        passage_fit *fit = malloc(sizeof *fit);
+        if (fit == NULL) {
+            fprintf(stderr, "ttbi: out of memory for a passage's fit\n");
+            return EXIT_RUN_FAILED;
+        }
+        passages_fit(c, o->campaign, &c->rows[todo[i]], c->jobs, fit);
+        code = passages_commit(c, o, &c->rows[todo[i]], fit);
+        free(fit);
+    }
+    if (code == EXIT_OK && i < n_todo) code = run_on_threads(c, o, todo + i, n_todo - i);
+    return code;
+}
