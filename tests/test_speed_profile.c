@@ -1,11 +1,12 @@
 /*
- * test_speed_profile.c — speeds that change (train.acceleration_m_s2, train.speed_profile_file;
- * src/MODEL.md "Position of the train"): a moving force braking over the simply supported beam
- * against the beam's modal equations integrated here by RK4; the same braking given as a
- * t_s,v_m_s table; the x_m,v_m_s law against a quadrature of dt = dx / v; a braking wheel sees
- * a sine irregularity at the Doppler-shifted frequency v(t)/λ; profiles that stop the train
- * before it has crossed, and bad tables, refused at their file, line and column; the report
- * and summary.yaml give the speed at each probe's peak.
+ * test_speed_profile.c — speeds that change (train.acceleration_m_s2, train.speed_profile_file,
+ * train.speed_profile; src/MODEL.md "Position of the train"): a moving force braking over the
+ * simply supported beam against the beam's modal equations integrated here by RK4; the same
+ * braking given as a t_s,v_m_s table, and that table as the case's list (bit for bit); the
+ * x_m,v_m_s law against a quadrature of dt = dx / v; a braking wheel sees a sine irregularity
+ * at the Doppler-shifted frequency v(t)/λ; profiles that stop the train before it has crossed,
+ * and bad tables and list items, refused at their file, line and column; the report and
+ * summary.yaml give the speed at each probe's peak.
  */
 #include <math.h>
 #include <stdio.h>
@@ -191,6 +192,48 @@ static void test_time_table_equals_acceleration(void **state)
     for (long k = 0; k <= n; k++) diff = fmax(diff, fabs(w_table[k] - w_run[k]));
     print_message("table t_s,v_m_s vs acceleration_m_s2: largest difference %.3e m\n", diff);
     assert_true(diff <= 1e-9 * 2.4e-3);
+}
+
+/* The profile of braking.csv as train.speed_profile items: the same knots and, step by step,
+ * the same mid-span history bit for bit; an x_m,v_m_s table and its list, the same knots. */
+static void test_inline_list_equals_table(void **state)
+{
+    (void)state;
+    char table[160], list[256];
+    double v[] = {v0, v0 - 0.6 * decel, v0 - 1.2 * decel};
+    snprintf(table, sizeof table, "t_s,v_m_s\n0,%.17g\n0.6,%.17g\n1.2,%.17g\n", v[0], v[1], v[2]);
+    write_file("braking_t.csv", table);
+    snprintf(list, sizeof list, "  speed_profile: [{t_s: 0, v_m_s: %.17g}, {t_s: 0.6, v_m_s: "
+             "%.17g},\n                  {v_m_s: %.17g, t_s: 1.2}]", v[0], v[1], v[2]);
+    const char *solver = "  dt_s: 1.0e-3\n  t_end_s: 1.0\n";
+    ttbi_sim *from_file = sim_of("beam-moving-force", "  speed_profile_file: braking_t.csv", solver);
+    ttbi_sim *from_list = sim_of("beam-moving-force", list, solver);
+    const case_train *a = &sim_system(from_file)->c->train, *b = &sim_system(from_list)->c->train;
+    assert_int_equal(b->speed_kind, SPEED_BY_TIME);
+    assert_int_equal(b->n_speed_points, a->n_speed_points);
+    assert_memory_equal(b->speed_points, a->speed_points, (size_t)a->n_speed_points * sizeof *a->speed_points);
+    long n = midspan_history(from_file, w_table, MAX_STEPS);
+    assert_int_equal(midspan_history(from_list, w_run, MAX_STEPS), n);
+    assert_memory_equal(w_run, w_table, (size_t)(n + 1) * sizeof *w_run);
+    assert_true(fabs(w_run[n / 2]) > 1e-4); /* a history, not zeros */
+    ttbi_sim_free(from_file);
+    ttbi_sim_free(from_list);
+    write_file("braking_x.csv", "x_m,v_m_s\n-10,32\n5,30\n20,12\n");
+    ttbi_case *cf, *cl;
+    ttbi_error err;
+    const char *to_end = "  dt_s: 1.0e-3\n  past_bridge_m: 0\n";
+    assert_int_equal(load_variant("beam-moving-force", "  speed_profile_file: braking_x.csv",
+                                  to_end, &cf, &err), TTBI_OK);
+    assert_int_equal(load_variant("beam-moving-force", "  speed_profile:\n    - {x_m: -10, v_m_s: "
+                                  "32}\n    - {x_m: 5, v_m_s: 30}\n    - {x_m: 20, v_m_s: 12}",
+                                  to_end, &cl, &err), TTBI_OK);
+    assert_int_equal(cl->train.speed_kind, SPEED_BY_POSITION);
+    assert_int_equal(cl->train.n_speed_points, 3); /* the start, 5 m, 20 m */
+    assert_int_equal(cl->train.n_speed_points, cf->train.n_speed_points);
+    assert_memory_equal(cl->train.speed_points, cf->train.speed_points, 3 * sizeof *cf->train.speed_points);
+    assert_close(cl->train.speed_m_s, 32 + (30 - 32) * 10.0 / 15.0, 1e-14, 0);
+    ttbi_case_free(cf);
+    ttbi_case_free(cl);
 }
 
 /* v linear in x: t(x) = ∫ dx / v against Simpson's rule, v(t) and s(t) its inverse. */
@@ -396,6 +439,37 @@ static void test_profiles_that_stop_or_are_bad(void **state)
                    18, 22, "train.acceleration_m_s2: not allowed with 'speed_profile_file'");
     expect_refused("beam-moving-force", "  speed_profile_file: missing.csv", to_end,
                    "case.yaml", 17, 23, "cannot open");
+    /* the list: its items with the table's checks, at the item's key */
+    const struct {
+        const char *list, *what;
+        long line, column;
+    } items[] = {
+        {"[{t_s: 0, v_m_s: 20}, {x_m: 1, v_m_s: 20}]", "train.speed_profile[1].x_m: x_m here "
+         "but t_s in item 0; expected every item in t_s or every item in x_m", 17, 46},
+        {"[{t_s: 0, v_m_s: 20}, {t_s: 0, v_m_s: 18}]", "train.speed_profile[1].t_s: t_s 0 is "
+         "not greater than the previous item's", 17, 46},
+        {"[{t_s: 0, v_m_s: 20}, {t_s: 1, v_m_s: -1}]", "v_m_s -1: a train that reverses", 17, 56},
+        {"[{x_m: 0, v_m_s: 20}, {x_m: 1, v_m_s: 600}]", "v_m_s 600 m/s is beyond any railway",
+         17, 56},
+        {"[{t_s: -1, v_m_s: 20}, {t_s: 1, v_m_s: 20}]", "t_s -1 is negative", 17, 25},
+        {"[{t_s: 0, v_m_s: .nan}, {t_s: 1, v_m_s: 20}]", "expected a finite number", 17, 35},
+        {"[{t_s: 0, v_m_s: 20}]", "train.speed_profile: 1 item; expected at least 2 items", 17, 18},
+        {"[{v_m_s: 20}, {t_s: 1, v_m_s: 20}]", "missing required key 't_s' or 'x_m'", 17, 19},
+        {"[{t_s: 0, v_m_s: 20}, {t_s: 1, v_m_s: 20}]\n  speed_m_s: 3",
+         "train.speed_m_s: not allowed with 'speed_profile'", 18, 14},
+        {"[{t_s: 0, v_m_s: 20}, {t_s: 1, v_m_s: 20}]\n  acceleration_m_s2: -1",
+         "train.acceleration_m_s2: not allowed with 'speed_profile'", 18, 22},
+        {"[{t_s: 0, v_m_s: 20}, {t_s: 1, v_m_s: 20}]\n  speed_profile_file: one.csv",
+         "'speed_profile' and 'speed_profile_file' are mutually exclusive", 18, 3},
+        {"[{t_s: 0, v_m_s: 20}, {t_s: 0.5, v_m_s: 0}, {t_s: 1, v_m_s: 10}]",
+         "train.speed_profile: the speed reaches 0 at t = 0.5 s", 17, 18},
+    };
+    for (size_t i = 0; i < sizeof items / sizeof *items; i++) {
+        char speed[160];
+        snprintf(speed, sizeof speed, "  speed_profile: %s", items[i].list);
+        expect_refused("beam-moving-force", speed, to_end, "case.yaml", items[i].line,
+                       items[i].column, items[i].what);
+    }
 }
 
 static int setup(void **state)
@@ -416,6 +490,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_braking_force_against_modal_reference),
         cmocka_unit_test(test_time_table_equals_acceleration),
+        cmocka_unit_test(test_inline_list_equals_table),
         cmocka_unit_test(test_position_table_integrates_dx_over_v),
         cmocka_unit_test(test_braking_wheel_sees_doppler_shifted_sine),
         cmocka_unit_test(test_profiles_that_stop_or_are_bad),

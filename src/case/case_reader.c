@@ -79,6 +79,14 @@ static ttbi_status check_key(const loader *ld, int map, const char *path, const 
     return TTBI_OK;
 }
 
+/* Whether one of the keys that waive f is given in map. */
+static int waived(const loader *ld, int map, const field_spec *f)
+{
+    for (size_t i = 0; f->waived_by != NULL && f->waived_by[i] != NULL; i++)
+        if (value_of(ld, map, f->waived_by[i]) != 0) return 1;
+    return 0;
+}
+
 static ttbi_status check_present(const loader *ld, int map, const char *path, const field_spec *f)
 {
     char unit[32] = "";
@@ -86,8 +94,7 @@ static ttbi_status check_present(const loader *ld, int map, const char *path, co
     if (f->presence == REQUIRED && value_of(ld, map, f->key) == 0)
         return fail(ld, map, path, "missing required key '%s' (%s%s)", f->key, f->doc, unit);
     if (f->presence == ONE_OF && value_of(ld, map, f->key) == 0 &&
-        value_of(ld, map, f->exclusive) == 0 &&
-        (f->waived_by == NULL || value_of(ld, map, f->waived_by) == 0))
+        value_of(ld, map, f->exclusive) == 0 && !waived(ld, map, f))
         return fail(ld, map, path, "missing required key '%s' or '%s' (%s)", f->key, f->exclusive,
                     f->doc);
     return TTBI_OK;

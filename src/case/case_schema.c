@@ -364,6 +364,19 @@ static const field_spec axle_fields[] = {
 };
 static const map_spec axle_spec = VALIDATED_SPEC(axle_fields, validate_axle);
 
+/* a point of train.speed_profile: the speed against time or against the front axle's x; the
+ * checks of a profile file's rows (case_traffic.c) */
+static const field_spec speed_point_fields[] = {
+    {.key = "t_s", .type = V_NUMBER, .presence = ONE_OF, .range = &R_ANY, .unit = "s",
+     .doc = "time from t = 0", .exclusive = "x_m", .offset = DEST(case_speed_point, t_s)},
+    {.key = "x_m", .type = V_NUMBER, .presence = ONE_OF, .range = &R_ANY, .unit = "m",
+     .doc = "the front axle's position", .exclusive = "t_s",
+     .offset = DEST(case_speed_point, s_m)},
+    NUMBER("v_m_s", REQUIRED, &R_ANY, 0, "m/s", "speed", DEST(case_speed_point, v_m_s)),
+};
+static const map_spec speed_point_spec = SPEC(speed_point_fields);
+static const char *const speed_profiles[] = {"speed_profile", "speed_profile_file", NULL};
+
 /* vehicle_types and consist, or axles (or axles_file), validate_train_traffic says which */
 static const field_spec train_fields[] = {
     LIST("vehicle_types", OPTIONAL, &vehicle_spec, "vehicle types", case_train, vehicle_types,
@@ -372,11 +385,11 @@ static const field_spec train_fields[] = {
          consist, n_consist, CASE_MAX_CONSIST),
     {.key = "speed_m_s", .type = V_NUMBER, .presence = ONE_OF, .range = &R_SPEED_M_S,
      .unit = "m/s", .doc = "train speed", .exclusive = "speed_km_h",
-     .offset = DEST(case_train, speed_m_s), .waived_by = "speed_profile_file"},
+     .offset = DEST(case_train, speed_m_s), .waived_by = speed_profiles},
     {.key = "speed_km_h", .type = V_NUMBER, .presence = ONE_OF, .range = &R_SPEED_KM_H,
      .unit = "km/h", .doc = "train speed", .exclusive = "speed_m_s",
      .offset = DEST(case_train, speed_m_s), .si_divisor = KM_H_PER_M_S,
-     .waived_by = "speed_profile_file"},
+     .waived_by = speed_profiles},
     NUMBER("start_x_m", REQUIRED, &R_POSITION_M, 0, "m", "x of the front wheel at t = 0",
            DEST(case_train, start_x_m)),
     NUMBER("gravity_m_s2", OPTIONAL, &R_GRAVITY_M_S2, 9.81, "m/s^2", "gravitational acceleration",
@@ -394,7 +407,11 @@ static const field_spec train_fields[] = {
     {.key = "speed_profile_file", .type = V_PATH, .presence = OPTIONAL, .unit = "",
      .doc = "the speed as a t_s,v_m_s or x_m,v_m_s CSV file",
      .offset = DEST(case_train, speed_profile_file),
-     .text_size = sizeof((case_train *)0)->speed_profile_file},
+     .text_size = sizeof((case_train *)0)->speed_profile_file, .exclusive = "speed_profile"},
+    {.key = "speed_profile", .type = V_LIST, .presence = OPTIONAL, .unit = "",
+     .doc = "the speed as {t_s, v_m_s} or {x_m, v_m_s} items", .sub = &speed_point_spec,
+     .exclusive = "speed_profile_file", .offset = NO_DEST, .read = read_speed_profile,
+     .max_items = CASE_MAX_SPEED_POINTS - 1},
 };
 static const map_spec train_spec = MAP_SPEC(train_fields, NULL, validate_train_traffic, FITTABLE);
 

@@ -90,9 +90,10 @@ struct field_spec {
      * study's overrides): read by this function instead, called whether the key is given or
      * not. */
     ttbi_status (*read)(const map_read *m, const field_spec *f);
-    /* ONE_OF: not required when this other key of the mapping is given (train.speed_m_s and
-     * speed_km_h when train.speed_profile_file gives the speed). */
-    const char *waived_by;
+    /* ONE_OF: not required when one of these other keys of the mapping is given, NULL-terminated
+     * (train.speed_m_s and speed_km_h when train.speed_profile or speed_profile_file gives the
+     * speed). */
+    const char *const *waived_by;
 };
 
 struct map_spec {
@@ -147,6 +148,9 @@ ttbi_status validate_fatigue(const map_read *m);
 /* The train as its axles and its speed profile (case_traffic.c). */
 ttbi_status validate_axle(const map_read *m);
 ttbi_status validate_train_traffic(const map_read *m);
+/* train.speed_profile: its {t_s, v_m_s} or {x_m, v_m_s} items into the train's speed points
+ * (case_traffic.c). */
+ttbi_status read_speed_profile(const map_read *m, const field_spec *f);
 ttbi_status read_bridge_length(const map_read *m, const field_spec *f);
 ttbi_status validate_modal(const map_read *m);
 ttbi_status validate_bridge(const map_read *m);

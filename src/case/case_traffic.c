@@ -1,8 +1,9 @@
 /*
  * case_traffic.c — the train as its axles and its speed (cases/README.md, "train"): the rules
  * that involve several keys (an axle list replaces vehicle_types and consist; the speed comes
- * from speed_m_s/speed_km_h, optionally with acceleration_m_s2, or from a profile table), the
- * x_m,load_N and t_s,v_m_s / x_m,v_m_s tables read with the one CSV reader, and the knots of a
+ * from speed_m_s/speed_km_h, optionally with acceleration_m_s2, or from a profile table or
+ * list), the x_m,load_N and t_s,v_m_s / x_m,v_m_s tables read with the one CSV reader (the
+ * profile list's items with the same checks as the table's rows), and the knots of a
  * profile from t = 0 with the distance and time between them (src/MODEL.md, "Position of the
  * train"): exact for v piecewise linear in t (s grows as a quadratic) or in x (dt = dx / v, so
  * t grows as a logarithm).
@@ -120,45 +121,66 @@ static ttbi_status axle_rows(case_train *tr, csv_table *t, ttbi_error *err)
 
 /* ---- the speed profile table -------------------------------------------------------------- */
 
-/* One row: u (t_s, or x_m − start_x_m) strictly increasing, t_s ≥ 0, v within its bounds
- * (> 0 for a table in x, whose time is ∫ dx / v; ≥ 0 in t, the run's checks refuse a stop). */
-static ttbi_status speed_row(case_train *tr, const csv_table *t, int by_position, ttbi_error *err)
+/* What is wrong with the next knot of tr (given: its t_s, or its x_m, from which u = x_m −
+ * start_x_m; speed v) of a table's row or a list's item (noun), into text, with the field at
+ * fault in *column (0 the coordinate, 1 v_m_s); 0 if nothing.  u strictly increasing, t_s ≥ 0,
+ * v within its bounds (> 0 for a profile in x, whose time is ∫ dx / v; ≥ 0 in t, the run's
+ * checks refuse a stop). */
+static int speed_problem(const case_train *tr, int by_position, double given, double v,
+                         const char *noun, int *column, char text[PROBLEM_LEN])
 {
     int n = tr->n_speed_points;
-    double u = by_position ? t->row[0] - tr->start_x_m : t->row[0], v = t->row[1];
+    double u = by_position ? given - tr->start_x_m : given;
     const char *col = by_position ? "x_m" : "t_s";
-    if (n >= CASE_MAX_SPEED_POINTS - 1) {
+    double prev = n > 0 ? (by_position ? tr->speed_points[n - 1].s_m : tr->speed_points[n - 1].t_s)
+                        : -HUGE_VAL;
+    *column = 0;
+    if (!(u > prev)) {
+        snprintf(text, PROBLEM_LEN, "%s %.17g is not greater than the previous %s's; expected %s "
+                 "strictly increasing", col, given, noun, col);
+        return 1;
+    }
+    if (!by_position && u < 0.0) {
+        snprintf(text, PROBLEM_LEN, "t_s %g is negative; expected t_s >= 0 (the run starts at "
+                 "t = 0)", u);
+        return 1;
+    }
+    *column = 1;
+    if (by_position ? !(v > 0.0) : !(v >= 0.0))
+        snprintf(text, PROBLEM_LEN, "v_m_s %g: a train that %s is not modelled; expected v_m_s "
+                 "%s 0", v, by_position ? "stops" : "reverses", by_position ? ">" : ">=");
+    else if (v > PROFILE_SPEED_MAX_M_S)
+        snprintf(text, PROBLEM_LEN, "v_m_s %g m/s is beyond any railway; expected a speed in "
+                 "[0, %g] m/s (the plausibility bounds of cases/README.md)", v,
+                 PROFILE_SPEED_MAX_M_S);
+    else return 0;
+    return 1;
+}
+
+/* The next knot of tr, speed_problem having found nothing wrong with it. */
+static void speed_store(case_train *tr, int by_position, double given, double v)
+{
+    int n = tr->n_speed_points;
+    tr->speed_points[n] = by_position
+                              ? (case_speed_point){.s_m = given - tr->start_x_m, .v_m_s = v}
+                              : (case_speed_point){.t_s = given, .v_m_s = v};
+    tr->n_speed_points = n + 1;
+}
+
+static ttbi_status speed_row(case_train *tr, const csv_table *t, int by_position, ttbi_error *err)
+{
+    char problem[PROBLEM_LEN];
+    int column;
+    if (tr->n_speed_points >= CASE_MAX_SPEED_POINTS - 1) {
         error_set(err, t->path, t->line, 1, "more than %d rows; expected at most %d",
                   CASE_MAX_SPEED_POINTS - 1, CASE_MAX_SPEED_POINTS - 1);
         return TTBI_ERR_INPUT;
     }
-    double prev = n > 0 ? (by_position ? tr->speed_points[n - 1].s_m : tr->speed_points[n - 1].t_s)
-                        : -HUGE_VAL;
-    if (!(u > prev)) {
-        error_set(err, t->path, t->line, t->row_column[0], "%s %.17g is not greater than the "
-                  "previous row's; expected %s strictly increasing", col, t->row[0], col);
+    if (speed_problem(tr, by_position, t->row[0], t->row[1], "row", &column, problem)) {
+        error_set(err, t->path, t->line, t->row_column[column], "%s", problem);
         return TTBI_ERR_INPUT;
     }
-    if (!by_position && u < 0.0) {
-        error_set(err, t->path, t->line, t->row_column[0], "t_s %g is negative; expected t_s >= "
-                  "0 (the run starts at t = 0)", u);
-        return TTBI_ERR_INPUT;
-    }
-    if (by_position ? !(v > 0.0) : !(v >= 0.0)) {
-        error_set(err, t->path, t->line, t->row_column[1], "v_m_s %g: a train that %s is not "
-                  "modelled; expected v_m_s %s 0", v, by_position ? "stops" : "reverses",
-                  by_position ? ">" : ">=");
-        return TTBI_ERR_INPUT;
-    }
-    if (v > PROFILE_SPEED_MAX_M_S) {
-        error_set(err, t->path, t->line, t->row_column[1], "v_m_s %g m/s is beyond any railway; "
-                  "expected a speed in [0, %g] m/s (the plausibility bounds of cases/README.md)",
-                  v, PROFILE_SPEED_MAX_M_S);
-        return TTBI_ERR_INPUT;
-    }
-    tr->speed_points[n] = by_position ? (case_speed_point){.s_m = u, .v_m_s = v}
-                                      : (case_speed_point){.t_s = u, .v_m_s = v};
-    tr->n_speed_points = n + 1;
+    speed_store(tr, by_position, t->row[0], t->row[1]);
     return TTBI_OK;
 }
 
@@ -178,6 +200,41 @@ static ttbi_status speed_rows(case_train *tr, csv_table *t, ttbi_error *err)
     error_set(err, t->path, t->line, 1, "%d row%s; expected at least 2 rows", tr->n_speed_points,
               tr->n_speed_points == 1 ? "" : "s");
     return TTBI_ERR_INPUT;
+}
+
+/* train.speed_profile (read after the train's numbers, so start_x_m is known): each item a
+ * mapping of f's keys, all in t_s or all in x_m, with the checks of a table's row; at least 2. */
+ttbi_status read_speed_profile(const map_read *m, const field_spec *f)
+{
+    const loader *ld = m->ld;
+    case_train *tr = m->dest;
+    char path[PATH_LEN], item_p[PATH_LEN], key_p[PATH_LEN], problem[PROBLEM_LEN];
+    int list = value_of(ld, m->map, f->key), n, column;
+    if (list == 0) return TTBI_OK;
+    join(path, m->path, f->key);
+    TRY(expect_list(ld, list, path, 1, f->max_items, &n));
+    tr->n_speed_points = 0;
+    for (int i = 0; i < n; i++) {
+        int item = yaml_tree_item(&ld->tree, list, i);
+        case_speed_point p = {0};
+        item_path(item_p, path, i);
+        TRY(read_map(ld, item, item_p, f->sub, &p, i, m->top));
+        int by_position = value_of(ld, item, "x_m") != 0;
+        const char *coordinate = by_position ? "x_m" : "t_s";
+        if (i == 0) tr->speed_kind = by_position ? SPEED_BY_POSITION : SPEED_BY_TIME;
+        if (by_position != (tr->speed_kind == SPEED_BY_POSITION))
+            return fail(ld, value_of(ld, item, coordinate), join(key_p, item_p, coordinate),
+                        "%s here but %s in item 0; expected every item in t_s or every item "
+                        "in x_m", coordinate, by_position ? "t_s" : "x_m");
+        if (speed_problem(tr, by_position, by_position ? p.s_m : p.t_s, p.v_m_s, "item", &column,
+                          problem)) {
+            const char *key = column == 0 ? coordinate : "v_m_s";
+            return fail(ld, value_of(ld, item, key), join(key_p, item_p, key), "%s", problem);
+        }
+        speed_store(tr, by_position, by_position ? p.s_m : p.t_s, p.v_m_s);
+    }
+    if (n >= 2) return TTBI_OK;
+    return fail(ld, list, path, "1 item; expected at least 2 items");
 }
 
 /* ∫ dx / v over dx_m with v linear from v0 to v1 in x: dx ln(v1/v0) / (v1 − v0). */
@@ -281,15 +338,19 @@ static ttbi_status train_source(const map_read *m)
     return TTBI_OK;
 }
 
-/* speed_m_s/speed_km_h with acceleration_m_s2 or not, or speed_profile_file (read here). */
+/* speed_m_s/speed_km_h with acceleration_m_s2 or not, or speed_profile_file (read here), or
+ * speed_profile (its items read already by read_speed_profile). */
 static ttbi_status train_speed(const map_read *m)
 {
     case_train *tr = m->dest;
     const char *speed_key = given(m, "speed_m_s") ? "speed_m_s" : "speed_km_h";
-    const char *key = given(m, "speed_profile_file") ? "speed_profile_file" : "acceleration_m_s2";
+    const char *key = given(m, "speed_profile_file") ? "speed_profile_file"
+                      : given(m, "speed_profile") ? "speed_profile" : "acceleration_m_s2";
     int node = value_of(m->ld, m->map, key);
-    tr->speed_kind = SPEED_CONSTANT;
-    tr->n_speed_points = 0;
+    if (strcmp(key, "speed_profile") != 0) {
+        tr->speed_kind = SPEED_CONSTANT;
+        tr->n_speed_points = 0;
+    }
     if (node == 0) return TTBI_OK;
     tr->speed_line = yaml_tree_line(&m->ld->tree, node);
     tr->speed_column = yaml_tree_column(&m->ld->tree, node);
@@ -305,7 +366,8 @@ static ttbi_status train_speed(const map_read *m)
         return refuse_with(m, speed_key, key, "the profile gives the speed; expected one or the other");
     if (given(m, "acceleration_m_s2"))
         return refuse_with(m, "acceleration_m_s2", key, "the profile gives the speed; expected one or the other");
-    TRY(read_table(m, key, tr->speed_profile_file, speed_rows));
+    if (strcmp(key, "speed_profile_file") == 0)
+        TRY(read_table(m, key, tr->speed_profile_file, speed_rows));
     speed_knots(tr);
     return TTBI_OK;
 }

@@ -34,8 +34,8 @@ static void place_wheels(const ttbi_case *c, train_layout *t)
 /* The key that makes the speed vary, for messages: "train.acceleration_m_s2". */
 static const char *speed_key(const case_train *tr)
 {
-    return tr->speed_kind == SPEED_ACCELERATION ? "train.acceleration_m_s2"
-                                                : "train.speed_profile_file";
+    if (tr->speed_kind == SPEED_ACCELERATION) return "train.acceleration_m_s2";
+    return tr->speed_profile_file[0] != '\0' ? "train.speed_profile_file" : "train.speed_profile";
 }
 
 /* An input error at that key: its line and column in the case file, or the override that gave
