@@ -733,7 +733,11 @@ typedef struct {
 
 /* One passage.  With n_axles > 0 the passage's train is its axles, moving forces
  * (cases/README.md, "A train as its axles"): they replace the base case's train (its axles or
- * its vehicle types and consist) whatever it is, and are checked as a case's.  Growable. */
+ * its vehicle types and consist) whatever it is, and are checked as a case's.  With
+ * n_speed_points > 0 its speed is a profile (cases/README.md, "Speeds that change"): speed_v_m_s
+ * against time (speed_t_s) or against the front axle's x (speed_x_m, as a profile file's x_m),
+ * exactly one of the two non-NULL and speed_m_s 0; it replaces the base case's speed (constant,
+ * accelerating or a profile) and is checked as a case's train.speed_profile.  Growable. */
 typedef struct {
     size_t size;                 /* sizeof(ttbi_passage), set by the caller */
     const char *id;              /* for messages (may be NULL) */
@@ -743,6 +747,8 @@ typedef struct {
     const double *axle_x_m, *axle_load_N;  /* n_axles each, front first */
     double speed_m_s;            /* 0: the base case's speed */
     const ttbi_record *record;   /* the measured record (as ttbi_calibrate takes it) */
+    size_t n_speed_points;       /* 0: the speed is speed_m_s (or the base case's) */
+    const double *speed_t_s, *speed_x_m, *speed_v_m_s;  /* n_speed_points each */
 } ttbi_passage;
 
 /* What a passage gave.  Growable. */

@@ -206,12 +206,14 @@ static void test_inline_list_equals_table(void **state)
     snprintf(list, sizeof list, "  speed_profile: [{t_s: 0, v_m_s: %.17g}, {t_s: 0.6, v_m_s: "
              "%.17g},\n                  {v_m_s: %.17g, t_s: 1.2}]", v[0], v[1], v[2]);
     const char *solver = "  dt_s: 1.0e-3\n  t_end_s: 1.0\n";
-    ttbi_sim *from_file = sim_of("beam-moving-force", "  speed_profile_file: braking_t.csv", solver);
+    ttbi_sim *from_file = sim_of("beam-moving-force", "  speed_profile_file: braking_t.csv",
+                                 solver);
     ttbi_sim *from_list = sim_of("beam-moving-force", list, solver);
     const case_train *a = &sim_system(from_file)->c->train, *b = &sim_system(from_list)->c->train;
     assert_int_equal(b->speed_kind, SPEED_BY_TIME);
     assert_int_equal(b->n_speed_points, a->n_speed_points);
-    assert_memory_equal(b->speed_points, a->speed_points, (size_t)a->n_speed_points * sizeof *a->speed_points);
+    assert_memory_equal(b->speed_points, a->speed_points,
+                        (size_t)a->n_speed_points * sizeof *a->speed_points);
     long n = midspan_history(from_file, w_table, MAX_STEPS);
     assert_int_equal(midspan_history(from_list, w_run, MAX_STEPS), n);
     assert_memory_equal(w_run, w_table, (size_t)(n + 1) * sizeof *w_run);
@@ -230,7 +232,8 @@ static void test_inline_list_equals_table(void **state)
     assert_int_equal(cl->train.speed_kind, SPEED_BY_POSITION);
     assert_int_equal(cl->train.n_speed_points, 3); /* the start, 5 m, 20 m */
     assert_int_equal(cl->train.n_speed_points, cf->train.n_speed_points);
-    assert_memory_equal(cl->train.speed_points, cf->train.speed_points, 3 * sizeof *cf->train.speed_points);
+    assert_memory_equal(cl->train.speed_points, cf->train.speed_points,
+                        3 * sizeof *cf->train.speed_points);
     assert_close(cl->train.speed_m_s, 32 + (30 - 32) * 10.0 / 15.0, 1e-14, 0);
     ttbi_case_free(cf);
     ttbi_case_free(cl);

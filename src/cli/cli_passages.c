@@ -30,6 +30,7 @@ enum { MAX_PASSAGES = 100000, FIELD_MAX = 512, MAX_AXLES = 2048 };
 typedef struct {
     char id[FIELD_MAX], axles_file[FIELD_MAX], record_file[FIELD_MAX];
     double time, temperature_C, speed_km_h;
+    char speed_file[FIELD_MAX]; /* the speed_km_h field naming a speed-profile file, or "" */
 } index_row;
 
 typedef struct {
@@ -241,6 +242,27 @@ static int index_number(const char *path, size_t line, size_t column, const char
     return 0;
 }
 
+/* The speed_km_h field: a number (empty: the case's), or else the name of a speed-profile file
+ * (its first speed, read with the passage, in *r's speed_km_h; NaN until then). */
+static int index_speed(const char *path, size_t line, size_t column, const char *text,
+                       index_row *r)
+{
+    char *end;
+    strtod(text, &end);
+    r->speed_file[0] = '\0';
+    if (text[0] != '\0' && (end == text || *end != '\0')) {
+        snprintf(r->speed_file, sizeof r->speed_file, "%s", text);
+        r->speed_km_h = NAN;
+        return 0;
+    }
+    if (index_number(path, line, column, "speed_km_h", text, 1, &r->speed_km_h))
+        return EXIT_BAD_INPUT;
+    if (r->speed_km_h < 0)
+        return located(path, line, column, "speed_km_h %g: expected > 0 (empty: the case's)",
+                       r->speed_km_h);
+    return 0;
+}
+
 static int read_row(const char *path, size_t line_no, char *line, index_row *r)
 {
     char *f[6];
@@ -255,13 +277,9 @@ static int read_row(const char *path, size_t line_no, char *line, index_row *r)
     snprintf(r->axles_file, sizeof r->axles_file, "%s", f[3]);
     snprintf(r->record_file, sizeof r->record_file, "%s", f[5]);
     if (index_number(path, line_no, col[1], "time", f[1], 0, &r->time) ||
-        index_number(path, line_no, col[2], "temperature_C", f[2], 0, &r->temperature_C) ||
-        index_number(path, line_no, col[4], "speed_km_h", f[4], 1, &r->speed_km_h))
+        index_number(path, line_no, col[2], "temperature_C", f[2], 0, &r->temperature_C))
         return EXIT_BAD_INPUT;
-    if (r->speed_km_h < 0)
-        return located(path, line_no, col[4], "speed_km_h %g: expected > 0 (empty: the case's)",
-                       r->speed_km_h);
-    return 0;
+    return index_speed(path, line_no, col[4], f[4], r);
 }
 
 static int read_index(campaign_file *c)
@@ -349,6 +367,79 @@ static ttbi_status read_axles(const char *path, axle_table *a, ttbi_error *err)
     return st;
 }
 
+/* A passage's speed profile: v against t (by_position 0) or against x, n rows. */
+typedef struct {
+    double *u, *v_m_s;
+    size_t n, capacity;
+    int by_position;
+} speed_table;
+
+static ttbi_status read_speed_rows(const char *path, csv_table *t, speed_table *s,
+                                   ttbi_error *err)
+{
+    int got = 1;
+    ttbi_status st;
+    s->by_position = t->n_columns == 2 && !strcmp(t->names[0], "x_m");
+    if (t->n_columns != 2 || (strcmp(t->names[0], "t_s") && !s->by_position) ||
+        strcmp(t->names[1], "v_m_s")) {
+        snprintf(err->message, sizeof err->message, "%.500s:%ld:1: expected the header t_s,v_m_s "
+                 "or x_m,v_m_s", path, t->line);
+        return TTBI_ERR_INPUT;
+    }
+    while ((st = csv_table_next_row(t, &got, err)) == TTBI_OK && got) {
+        if (s->n == s->capacity) {
+            size_t capacity = 2 * s->capacity + 16;
+            double *u = realloc(s->u, capacity * sizeof *u);
+            if (u != NULL) s->u = u;
+            double *v = u != NULL ? realloc(s->v_m_s, capacity * sizeof *v) : NULL;
+            if (v == NULL) {
+                snprintf(err->message, sizeof err->message, "out of memory: the speed profile");
+                return TTBI_ERR_NOMEM;
+            }
+            s->v_m_s = v;
+            s->capacity = capacity;
+        }
+        s->u[s->n] = t->row[0];
+        s->v_m_s[s->n++] = t->row[1];
+    }
+    if (st == TTBI_OK && s->n == 0) {
+        snprintf(err->message, sizeof err->message, "%.500s: no speeds", path);
+        st = TTBI_ERR_INPUT;
+    }
+    return st;
+}
+
+/* The passage's speed: row r's number, or the profile of its speed file (relative to the
+ * campaign file), read into s and given to p, its first speed into r->speed_km_h.  The library
+ * checks the profile as a case's train.speed_profile. */
+static ttbi_status passage_speed(const campaign_file *c, index_row *r, speed_table *s,
+                                 ttbi_passage *p, ttbi_error *err)
+{
+    char path[1600];
+    p->speed_m_s = r->speed_km_h / 3.6;
+    if (r->speed_file[0] == '\0') return TTBI_OK;
+    relative(c, r->speed_file, path, sizeof path);
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        snprintf(err->message, sizeof err->message, "%.500s: cannot open the speed-profile "
+                 "file: %s", path, strerror(errno));
+        return TTBI_ERR_IO;
+    }
+    csv_table t;
+    ttbi_status st = csv_table_open(&t, f, path, err);
+    if (st == TTBI_OK) st = read_speed_rows(path, &t, s, err);
+    csv_table_close(&t);
+    fclose(f);
+    if (st != TTBI_OK) return st;
+    r->speed_km_h = 3.6 * s->v_m_s[0];
+    p->speed_m_s = 0.0;
+    p->n_speed_points = s->n;
+    p->speed_t_s = s->by_position ? NULL : s->u;
+    p->speed_x_m = s->by_position ? s->u : NULL;
+    p->speed_v_m_s = s->v_m_s;
+    return TTBI_OK;
+}
+
 static void print_number(FILE *f, double v)
 {
     if (isfinite(v)) fprintf(f, "%.10g", v);
@@ -402,6 +493,8 @@ static void process(const campaign_file *c, ttbi_campaign *campaign, const index
     ttbi_error err = {0};
     axle_table *axles = calloc(1, sizeof *axles);
     ttbi_record *record = NULL;
+    index_row row = *r; /* with a speed profile's first speed */
+    speed_table speeds = {0};
     ttbi_status st = axles == NULL ? TTBI_ERR_NOMEM : TTBI_OK;
     if (axles == NULL) snprintf(err.message, sizeof err.message, "out of memory: the axles");
     if (st == TTBI_OK && r->axles_file[0] != '\0') {
@@ -417,20 +510,23 @@ static void process(const campaign_file *c, ttbi_campaign *campaign, const index
         ttbi_passage p = {.size = sizeof p, .id = r->id, .time = r->time,
                           .temperature_C = r->temperature_C, .n_axles = axles->n,
                           .axle_x_m = axles->x_m, .axle_load_N = axles->load_N,
-                          .speed_m_s = r->speed_km_h / 3.6, .record = record};
-        st = ttbi_campaign_add_passage(campaign, &p, &res, &err);
+                          .record = record};
+        st = passage_speed(c, &row, &speeds, &p, &err);
+        if (st == TTBI_OK) st = ttbi_campaign_add_passage(campaign, &p, &res, &err);
     }
     ttbi_record_free(record);
     free(axles);
+    free(speeds.u);
+    free(speeds.v_m_s);
     if (st != TTBI_OK) {
         char msg[1700];
         ttbi_error_format(&err, msg, sizeof msg);
         fprintf(stderr, "ttbi: passage %s failed: %s\n", r->id, msg);
-        write_row(out, c, r, NULL, "failed");
+        write_row(out, c, &row, NULL, "failed");
         *failed = 1;
         return;
     }
-    write_row(out, c, r, &res, "ok");
+    write_row(out, c, &row, &res, "ok");
     fprintf(stderr, "passage %s: %s = %.6g, %ld runs%s\n", r->id, c->key_names[0],
             res.fitted[0].value, res.runs, res.alarm ? ", ALARM" : "");
 }

@@ -367,10 +367,9 @@ static ttbi_status fit_passage(ttbi_campaign *c, const ttbi_passage *p, ttbi_pas
                                   .n_keys = c->n_keys, .record = p->record, .jobs = c->jobs,
                                   .max_iterations = c->max_iterations};
     char *train_yaml = NULL;
-    if (p->n_axles > 0) {
-        TRY(campaign_train_yaml(c->case_yaml, c->case_yaml_len, c->case_path, p->n_axles,
-                                p->axle_x_m, p->axle_load_N, &train_yaml, &spec.case_yaml_len,
-                                err));
+    if (p->n_axles > 0 || p->n_speed_points > 0) {
+        TRY(campaign_train_yaml(c->case_yaml, c->case_yaml_len, c->case_path, p, &train_yaml,
+                                &spec.case_yaml_len, err));
         spec.case_yaml = train_yaml;
     }
     ttbi_status st = ttbi_calibrate(&spec, r, err);

@@ -28,12 +28,13 @@ struct ttbi_campaign {
     campaign_state state[TTBI_FIT_MAX_KEYS]; /* after the reference period */
 };
 
-/* The base case's text (len bytes; name for messages) with its train replaced by the n axles
- * (x_m, load_N), into *out (malloc'd, out_len bytes) (campaign_train.c).  Errors:
- * TTBI_ERR_INPUT (not YAML, no train mapping), TTBI_ERR_NOMEM. */
-ttbi_status campaign_train_yaml(const char *yaml, size_t len, const char *name, size_t n,
-                                const double *x_m, const double *load_N, char **out,
-                                size_t *out_len, ttbi_error *err);
+/* The base case's text (len bytes; name for messages) with its train's axles replaced by the
+ * passage's (when it has some) and its speed by the passage's profile (when it has one), into
+ * *out (malloc'd, out_len bytes) (campaign_train.c).  Errors: TTBI_ERR_INPUT (not YAML, no train
+ * mapping, a profile's arrays not as ttbi_passage says), TTBI_ERR_NOMEM. */
+ttbi_status campaign_train_yaml(const char *yaml, size_t len, const char *name,
+                                const ttbi_passage *p, char **out, size_t *out_len,
+                                ttbi_error *err);
 
 /* The passage's fatigue damage: the case of yaml (len bytes; name for messages) with the
  * overrides run once, the largest damage of its fatigue probes into *damage; NaN (and no run)

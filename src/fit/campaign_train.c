@@ -2,9 +2,11 @@
  * campaign_train.c — a passage's train in the base case (README "Monitoring: the passage
  * runner"): the base case's YAML text with its train's axles, axles_file, vehicle_types and
  * consist removed and the passage's axles written in their place (`train.axles`, cases/README.md
- * "A train as its axles"), as libyaml parses and emits it.  So a passage may have any number of
- * axles whatever the base case's train is; the case loader then checks them as any case's.
- * Numbers are written as %.17g (the caller holds the C numeric locale).
+ * "A train as its axles"), and with its speed keys removed and the passage's speed profile
+ * written in their place (`train.speed_profile`, cases/README.md "Speeds that change"), as
+ * libyaml parses and emits it.  So a passage may have any number of axles whatever the base
+ * case's train is, and any speed whatever the base case's; the case loader then checks them as
+ * any case's.  Numbers are written as %.17g (the caller holds the C numeric locale).
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -96,6 +98,49 @@ static int add_axles(yaml_document_t *d, int train, size_t n, const double *x_m,
     return 1;
 }
 
+/* The profile as a block list of {t_s, v_m_s} or {x_m, v_m_s} under train (exactly one of t_s
+ * and x_m non-NULL); 0 when libyaml ran out of memory. */
+static int add_speed_profile(yaml_document_t *d, int train, const ttbi_passage *p)
+{
+    int list = yaml_document_add_sequence(d, NULL, YAML_BLOCK_SEQUENCE_STYLE);
+    int key = add_text(d, "speed_profile");
+    if (!list || !key || !yaml_document_append_mapping_pair(d, train, key, list)) return 0;
+    const double *u = p->speed_t_s != NULL ? p->speed_t_s : p->speed_x_m;
+    const char *u_key = p->speed_t_s != NULL ? "t_s" : "x_m";
+    for (size_t i = 0; i < p->n_speed_points; i++) {
+        int point = yaml_document_add_mapping(d, NULL, YAML_FLOW_MAPPING_STYLE);
+        int ku = add_text(d, u_key), vu = add_number(d, u[i]);
+        int kv = add_text(d, "v_m_s"), vv = add_number(d, p->speed_v_m_s[i]);
+        if (!point || !ku || !vu || !kv || !vv ||
+            !yaml_document_append_mapping_pair(d, point, ku, vu) ||
+            !yaml_document_append_mapping_pair(d, point, kv, vv) ||
+            !yaml_document_append_sequence_item(d, list, point))
+            return 0;
+    }
+    return 1;
+}
+
+/* A profile as ttbi_passage says: its arrays, exactly one coordinate, no constant speed. */
+static ttbi_status check_profile(const ttbi_passage *p, ttbi_error *err)
+{
+    const char *what = NULL;
+    if (p->n_speed_points == 0) return TTBI_OK;
+    if (p->speed_v_m_s == NULL) what = "speed_v_m_s is NULL";
+    else if ((p->speed_t_s == NULL) == (p->speed_x_m == NULL))
+        what = p->speed_t_s == NULL ? "speed_t_s and speed_x_m are both NULL; expected one of them"
+                                    : "speed_t_s and speed_x_m are both given; expected one of "
+                                      "them (the profile against time or against x)";
+    else if (p->speed_m_s != 0)
+        what = "speed_m_s is not 0 beside a speed profile; expected one or the other";
+    if (what == NULL) return TTBI_OK;
+    if (p->id != NULL)
+        error_set(err, NULL, 0, 0, "ttbi_campaign_add_passage: passage %s: %s", p->id, what);
+    else
+        error_set(err, NULL, 0, 0, "ttbi_campaign_add_passage: the passage at time %g: %s",
+                  p->time, what);
+    return TTBI_ERR_INPUT;
+}
+
 static ttbi_status emit(yaml_document_t *d, text_buffer *b, ttbi_error *err)
 {
     yaml_emitter_t e;
@@ -114,13 +159,14 @@ static ttbi_status emit(yaml_document_t *d, text_buffer *b, ttbi_error *err)
     return TTBI_ERR_INPUT;
 }
 
-ttbi_status campaign_train_yaml(const char *yaml, size_t len, const char *name, size_t n,
-                                const double *x_m, const double *load_N, char **out,
-                                size_t *out_len, ttbi_error *err)
+ttbi_status campaign_train_yaml(const char *yaml, size_t len, const char *name,
+                                const ttbi_passage *p, char **out, size_t *out_len,
+                                ttbi_error *err)
 {
     yaml_parser_t parser;
     yaml_document_t doc;
     *out = NULL;
+    TRY(check_profile(p, err));
     if (!yaml_parser_initialize(&parser)) return error_nomem(err, "a passage's case");
     yaml_parser_set_input_string(&parser, (const unsigned char *)yaml, len);
     if (!yaml_parser_load(&parser, &doc)) {
@@ -138,12 +184,17 @@ ttbi_status campaign_train_yaml(const char *yaml, size_t len, const char *name, 
                   "axles the passages replace");
         return TTBI_ERR_INPUT;
     }
-    const char *replaced[] = {"axles", "axles_file", "vehicle_types", "consist"};
-    for (size_t i = 0; i < sizeof replaced / sizeof *replaced; i++)
-        remove_key(&doc, train, replaced[i]);
-    if (!add_axles(&doc, train, n, x_m, load_N)) {
+    const char *train_keys[] = {"axles", "axles_file", "vehicle_types", "consist"};
+    const char *speed_keys[] = {"speed_m_s", "speed_km_h", "acceleration_m_s2",
+                                "speed_profile_file", "speed_profile"};
+    for (size_t i = 0; p->n_axles > 0 && i < sizeof train_keys / sizeof *train_keys; i++)
+        remove_key(&doc, train, train_keys[i]);
+    for (size_t i = 0; p->n_speed_points > 0 && i < sizeof speed_keys / sizeof *speed_keys; i++)
+        remove_key(&doc, train, speed_keys[i]);
+    if ((p->n_axles > 0 && !add_axles(&doc, train, p->n_axles, p->axle_x_m, p->axle_load_N)) ||
+        (p->n_speed_points > 0 && !add_speed_profile(&doc, train, p))) {
         yaml_document_delete(&doc);
-        return error_nomem(err, "a passage's axles");
+        return error_nomem(err, "a passage's train");
     }
     text_buffer b = {0};
     ttbi_status st = emit(&doc, &b, err); /* the emitter deletes the document */
