@@ -212,6 +212,27 @@ static int index_number(const char *path, size_t line, size_t column, const char
     return 0;
 }
 
+/* The speed_km_h field: a number (empty: the case's), or else the name of a speed-profile file
+ * (its first speed, read with the passage, in *r's speed_km_h; NaN until then). */
+static int index_speed(const char *path, size_t line, size_t column, const char *text,
+                       index_row *r)
+{
+    char *end;
+    strtod(text, &end);
+    r->speed_file[0] = '\0';
+    if (text[0] != '\0' && (end == text || *end != '\0')) {
+        snprintf(r->speed_file, sizeof r->speed_file, "%s", text);
+        r->speed_km_h = NAN;
+        return 0;
+    }
+    if (index_number(path, line, column, "speed_km_h", text, 1, &r->speed_km_h))
+        return EXIT_BAD_INPUT;
+    if (r->speed_km_h < 0)
+        return located(path, line, column, "speed_km_h %g: expected > 0 (empty: the case's)",
+                       r->speed_km_h);
+    return 0;
+}
+
 static int read_row(const char *path, size_t line_no, char *line, index_row *r)
 {
     char *f[6];
@@ -226,13 +247,9 @@ static int read_row(const char *path, size_t line_no, char *line, index_row *r)
     snprintf(r->axles_file, sizeof r->axles_file, "%s", f[3]);
     snprintf(r->record_file, sizeof r->record_file, "%s", f[5]);
     if (index_number(path, line_no, col[1], "time", f[1], 0, &r->time) ||
-        index_number(path, line_no, col[2], "temperature_C", f[2], 0, &r->temperature_C) ||
-        index_number(path, line_no, col[4], "speed_km_h", f[4], 1, &r->speed_km_h))
+        index_number(path, line_no, col[2], "temperature_C", f[2], 0, &r->temperature_C))
         return EXIT_BAD_INPUT;
-    if (r->speed_km_h < 0)
-        return located(path, line_no, col[4], "speed_km_h %g: expected > 0 (empty: the case's)",
-                       r->speed_km_h);
-    return 0;
+    return index_speed(path, line_no, col[4], f[4], r);
 }
 
 static int read_index(campaign_file *c)

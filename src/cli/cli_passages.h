@@ -21,7 +21,8 @@ enum { PASSAGES_FIELD_MAX = 512, PASSAGES_MESSAGE_MAX = 1700 };
 /* A row of the index CSV. */
 typedef struct {
     char id[PASSAGES_FIELD_MAX], axles_file[PASSAGES_FIELD_MAX], record_file[PASSAGES_FIELD_MAX];
-    double time, temperature_C, speed_km_h;
+    double time, temperature_C, speed_km_h; /* speed_km_h: NaN when speed_file names one */
+    char speed_file[PASSAGES_FIELD_MAX];    /* the speed_km_h field naming a profile, or "" */
 } index_row;
 
 /* The campaign file, its index and the command's options. */
@@ -42,6 +43,7 @@ typedef struct {
  * same binary). */
 typedef struct {
     int status;             /* a ttbi_status */
+    double speed_km_h;      /* for the row: the index's, or the profile's first speed */
     char message[PASSAGES_MESSAGE_MAX];  /* when status is not TTBI_OK */
     ttbi_passage_result result;
 } passage_fit;

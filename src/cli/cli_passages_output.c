@@ -51,7 +51,7 @@ static void write_header(FILE *f, const campaign_file *c)
     fputs(",measured_peak_0,predicted_peak_0,fitted_peak_0,alarm,first_alarm,damage\n", f);
 }
 
-static void write_row(FILE *f, const campaign_file *c, const index_row *r,
+static void write_row(FILE *f, const campaign_file *c, const index_row *r, double speed_km_h,
                       const ttbi_passage_result *p, const char *status)
 {
     fprintf(f, "%s,", r->id);
@@ -59,7 +59,7 @@ static void write_row(FILE *f, const campaign_file *c, const index_row *r,
     fputc(',', f);
     print_number(f, r->temperature_C);
     fputc(',', f);
-    print_number(f, r->speed_km_h);
+    print_number(f, speed_km_h);
     fprintf(f, ",%s,%ld,", status, p ? p->runs : 0L);
     double v[] = {p ? p->time_shift_s : NAN, p ? p->predicted_rms_residual : NAN,
                   p ? p->rms_residual : NAN};
@@ -144,10 +144,10 @@ int passages_commit(const campaign_file *c, passages_output *o, const index_row 
     }
     if (fit->status != TTBI_OK) {
         fprintf(stderr, "ttbi: passage %s failed: %s\n", r->id, fit->message);
-        write_row(o->csv, c, r, NULL, "failed");
+        write_row(o->csv, c, r, fit->speed_km_h, NULL, "failed");
         o->failed = 1;
     } else {
-        write_row(o->csv, c, r, &fit->result, "ok");
+        write_row(o->csv, c, r, fit->speed_km_h, &fit->result, "ok");
         fprintf(stderr, "passage %s: %s = %.6g, %ld runs%s\n", r->id, c->key_names[0],
                 fit->result.fitted[0].value, fit->result.runs, fit->result.alarm ? ", ALARM" : "");
     }

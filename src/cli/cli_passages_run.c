@@ -1,6 +1,7 @@
 /*
  * cli_passages_run.c — the passages of `ttbi passages` fitted (README "Monitoring: the passage
- * runner"): a passage's axle and record files read into a ttbi_passage and fitted by
+ * runner"): a passage's axle, record and speed-profile files read into a ttbi_passage (the
+ * profile as its arrays) and fitted by
  * ttbi_campaign_fit; the passages in the index's order, one after the other while each fit
  * starts from the one before (the reference period), then — with -j N — N fits at once on
  * threads, each fit's runs one at a time, committed in the index's order as they finish (a
@@ -60,6 +61,79 @@ static ttbi_status read_axles(const char *path, axle_table *a, ttbi_error *err)
     return st;
 }
 
+/* A passage's speed profile: v against t (by_position 0) or against x, n rows. */
+typedef struct {
+    double *u, *v_m_s;
+    size_t n, capacity;
+    int by_position;
+} speed_table;
+
+static ttbi_status read_speed_rows(const char *path, csv_table *t, speed_table *s,
+                                   ttbi_error *err)
+{
+    int got = 1;
+    ttbi_status st;
+    s->by_position = t->n_columns == 2 && !strcmp(t->names[0], "x_m");
+    if (t->n_columns != 2 || (strcmp(t->names[0], "t_s") && !s->by_position) ||
+        strcmp(t->names[1], "v_m_s")) {
+        snprintf(err->message, sizeof err->message, "%.500s:%ld:1: expected the header t_s,v_m_s "
+                 "or x_m,v_m_s", path, t->line);
+        return TTBI_ERR_INPUT;
+    }
+    while ((st = csv_table_next_row(t, &got, err)) == TTBI_OK && got) {
+        if (s->n == s->capacity) {
+            size_t capacity = 2 * s->capacity + 16;
+            double *u = realloc(s->u, capacity * sizeof *u);
+            if (u != NULL) s->u = u;
+            double *v = u != NULL ? realloc(s->v_m_s, capacity * sizeof *v) : NULL;
+            if (v == NULL) {
+                snprintf(err->message, sizeof err->message, "out of memory: the speed profile");
+                return TTBI_ERR_NOMEM;
+            }
+            s->v_m_s = v;
+            s->capacity = capacity;
+        }
+        s->u[s->n] = t->row[0];
+        s->v_m_s[s->n++] = t->row[1];
+    }
+    if (st == TTBI_OK && s->n == 0) {
+        snprintf(err->message, sizeof err->message, "%.500s: no speeds", path);
+        st = TTBI_ERR_INPUT;
+    }
+    return st;
+}
+
+/* The passage's speed: row r's number, or the profile of its speed file (relative to the
+ * campaign file), read into s and given to p, its first speed into *speed_km_h.  The library
+ * checks the profile as a case's train.speed_profile. */
+static ttbi_status passage_speed(const campaign_file *c, const index_row *r, speed_table *s,
+                                 ttbi_passage *p, double *speed_km_h, ttbi_error *err)
+{
+    char path[1600];
+    p->speed_m_s = r->speed_km_h / 3.6;
+    if (r->speed_file[0] == '\0') return TTBI_OK;
+    passages_relative(c, r->speed_file, path, sizeof path);
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        snprintf(err->message, sizeof err->message, "%.500s: cannot open the speed-profile "
+                 "file: %s", path, strerror(errno));
+        return TTBI_ERR_IO;
+    }
+    csv_table t;
+    ttbi_status st = csv_table_open(&t, f, path, err);
+    if (st == TTBI_OK) st = read_speed_rows(path, &t, s, err);
+    csv_table_close(&t);
+    fclose(f);
+    if (st != TTBI_OK) return st;
+    *speed_km_h = 3.6 * s->v_m_s[0];
+    p->speed_m_s = 0.0;
+    p->n_speed_points = s->n;
+    p->speed_t_s = s->by_position ? NULL : s->u;
+    p->speed_x_m = s->by_position ? s->u : NULL;
+    p->speed_v_m_s = s->v_m_s;
+    return TTBI_OK;
+}
+
 void passages_fit(const campaign_file *c, const ttbi_campaign *campaign, const index_row *r,
                   int jobs, passage_fit *out)
 {
@@ -67,6 +141,10 @@ void passages_fit(const campaign_file *c, const ttbi_campaign *campaign, const i
     ttbi_error err = {0};
     axle_table *axles = calloc(1, sizeof *axles);
     ttbi_record *record = NULL;
+    speed_table speeds = {0};
+    memset(out, 0, sizeof *out);
+    out->result.size = sizeof out->result;
+    out->speed_km_h = r->speed_km_h;
     ttbi_status st = axles == NULL ? TTBI_ERR_NOMEM : TTBI_OK;
     if (axles == NULL) snprintf(err.message, sizeof err.message, "out of memory: the axles");
     if (st == TTBI_OK && r->axles_file[0] != '\0') {
@@ -77,17 +155,18 @@ void passages_fit(const campaign_file *c, const ttbi_campaign *campaign, const i
         passages_relative(c, r->record_file, path, sizeof path);
         st = ttbi_record_load(path, &record, &err);
     }
-    memset(out, 0, sizeof *out);
-    out->result.size = sizeof out->result;
     if (st == TTBI_OK) {
         ttbi_passage p = {.size = sizeof p, .id = r->id, .time = r->time,
                           .temperature_C = r->temperature_C, .n_axles = axles->n,
                           .axle_x_m = axles->x_m, .axle_load_N = axles->load_N,
-                          .speed_m_s = r->speed_km_h / 3.6, .record = record};
-        st = ttbi_campaign_fit(campaign, &p, jobs, &out->result, &err);
+                          .record = record};
+        st = passage_speed(c, r, &speeds, &p, &out->speed_km_h, &err);
+        if (st == TTBI_OK) st = ttbi_campaign_fit(campaign, &p, jobs, &out->result, &err);
     }
     ttbi_record_free(record);
     free(axles);
+    free(speeds.u);
+    free(speeds.v_m_s);
     out->status = st;
     if (st != TTBI_OK) ttbi_error_format(&err, out->message, sizeof out->message);
 }
