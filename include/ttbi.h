@@ -700,11 +700,12 @@ TTBI_API void ttbi_calibration_result_free(ttbi_calibration_result *r);
  * 1 % says so; or the law asked for); every later passage is charted: z = (y − ŷ(T)) / σ_ref,
  * the two-sided EWMA (λ 0.2) with limits set for an in-control average run length of 500
  * passages.  The base case is read once, at ttbi_campaign_create.  The handle is used by one
- * thread at a time, except by ttbi_campaign_fit, which only reads it: once the fits no longer
- * depend on one another (ttbi_campaign_fits_independent), several threads or processes may fit
- * passages at once and ttbi_campaign_record their results in the passages' order, which gives
- * bit for bit what ttbi_campaign_add_passage of each in turn gives.  Two campaigns do not
- * interfere. */
+ * thread at a time, except by ttbi_campaign_fit, which only reads it: several threads may fit
+ * passages with one handle at once, but not while a call that changes it (ttbi_campaign_record,
+ * _add_passage) runs — a host that records while it fits fits with a copy (ttbi_campaign_save,
+ * then _restore).  Once the fits no longer depend on one another
+ * (ttbi_campaign_fits_independent), recording their results in the passages' order gives bit for
+ * bit what ttbi_campaign_add_passage of each in turn gives.  Two campaigns do not interfere. */
 typedef struct ttbi_campaign ttbi_campaign;
 
 /* The temperature law of the reference period. */

@@ -4,8 +4,9 @@
  * profile as its arrays) and fitted by
  * ttbi_campaign_fit; the passages in the index's order, one after the other while each fit
  * starts from the one before (the reference period), then — with -j N — N fits at once on
- * threads, each fit's runs one at a time, committed in the index's order as they finish (a
- * window of a few fits per thread ahead of the oldest unfinished one).  The results are those
+ * threads, each fit's runs one at a time, on a copy of the campaign (recording changes the
+ * handle, so no fit reads the one being recorded into), committed in the index's order as they
+ * finish (a window of a few fits per thread ahead of the oldest unfinished one).  The results are those
  * of one passage after the other, byte for byte.
  */
 #include <errno.h>
@@ -229,11 +230,31 @@ static int commit_in_order(fit_pool *pool, passages_output *o)
     return code;
 }
 
+/* The campaign the threads fit with: a copy of o's restored from its state saved now, so that
+ * recording into o (which changes it) never runs beside a fit reading it; after the reference
+ * period the copy's starts are o's, bit for bit.  NULL (said on stderr) if it cannot be made. */
+static ttbi_campaign *fitting_copy(const campaign_file *c, passages_output *o)
+{
+    char base[1600];
+    ttbi_campaign_spec spec = passages_spec(c, base, sizeof base);
+    ttbi_campaign *copy = NULL;
+    ttbi_error err = {0};
+    if (ttbi_campaign_save(o->campaign, o->state_path, &err) != TTBI_OK ||
+        ttbi_campaign_restore(o->state_path, &spec, &copy, &err) != TTBI_OK) {
+        char msg[PASSAGES_MESSAGE_MAX];
+        ttbi_error_format(&err, msg, sizeof msg);
+        fprintf(stderr, "ttbi: %s\n", msg);
+    }
+    return copy;
+}
+
 static int run_on_threads(const campaign_file *c, passages_output *o, const size_t *todo,
                           size_t n_todo)
 {
+    ttbi_campaign *copy = fitting_copy(c, o);
+    if (copy == NULL) return EXIT_RUN_FAILED;
     size_t n_threads = (size_t)c->jobs < n_todo ? (size_t)c->jobs : n_todo;
-    fit_pool pool = {.c = c, .campaign = o->campaign, .todo = todo, .n_todo = n_todo,
+    fit_pool pool = {.c = c, .campaign = copy, .todo = todo, .n_todo = n_todo,
                      .window = WINDOW_PER_THREAD * n_threads};
     pool.slots = calloc(pool.window, sizeof *pool.slots);
     pool.done = calloc(pool.window, sizeof *pool.done);
@@ -241,6 +262,7 @@ static int run_on_threads(const campaign_file *c, passages_output *o, const size
     if (pool.slots == NULL || pool.done == NULL || threads == NULL) {
         fprintf(stderr, "ttbi: out of memory for %zu fits at once\n", n_threads);
         free(pool.slots), free(pool.done), free(threads);
+        ttbi_campaign_free(copy);
         return EXIT_RUN_FAILED;
     }
     pthread_mutex_init(&pool.lock, NULL);
@@ -259,6 +281,7 @@ static int run_on_threads(const campaign_file *c, passages_output *o, const size
     pthread_cond_destroy(&pool.changed);
     pthread_mutex_destroy(&pool.lock);
     free(pool.slots), free(pool.done), free(threads);
+    ttbi_campaign_free(copy);
     return code;
 }
 
