@@ -753,6 +753,10 @@ typedef struct {
     const ttbi_record *record;   /* the measured record (as ttbi_calibrate takes it) */
     size_t n_speed_points;       /* 0: the speed is speed_m_s (or the base case's) */
     const double *speed_t_s, *speed_x_m, *speed_v_m_s;  /* n_speed_points each */
+    const char *consist;         /* NULL: not given; else "TYPE*COUNT[+TYPE*COUNT...]", front
+                                  * first, TYPE a name of the base case's train.vehicle_types
+                                  * (which it must have), COUNT >= 1, no spaces: e.g.
+                                  * "loco*2+c80*50"; not with n_axles > 0 */
 } ttbi_passage;
 
 /* What a passage gave.  Growable. */

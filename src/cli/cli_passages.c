@@ -18,6 +18,7 @@
 #include <yaml.h>
 
 #include "cli/cli_passages.h"
+#include "cli/cli_passages_consist.h"
 
 enum { MAX_PASSAGES = 100000 };
 
@@ -246,6 +247,7 @@ static int read_row(const char *path, size_t line_no, char *line, index_row *r)
     snprintf(r->id, sizeof r->id, "%s", f[0]);
     snprintf(r->axles_file, sizeof r->axles_file, "%s", f[3]);
     snprintf(r->record_file, sizeof r->record_file, "%s", f[5]);
+    if (passages_index_consist(path, line_no, col[3], r)) return EXIT_BAD_INPUT;
     if (index_number(path, line_no, col[1], "time", f[1], 0, &r->time) ||
         index_number(path, line_no, col[2], "temperature_C", f[2], 0, &r->temperature_C))
         return EXIT_BAD_INPUT;

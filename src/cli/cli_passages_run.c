@@ -16,6 +16,7 @@
 
 #include "base/csv_table.h"
 #include "cli/cli_passages.h"
+#include "cli/cli_passages_consist.h"
 
 enum { MAX_AXLES = 2048, WINDOW_PER_THREAD = 4 };
 
@@ -160,6 +161,7 @@ void passages_fit(const campaign_file *c, const ttbi_campaign *campaign, const i
                           .temperature_C = r->temperature_C, .n_axles = axles->n,
                           .axle_x_m = axles->x_m, .axle_load_N = axles->load_N,
                           .record = record};
+        passages_consist_of(r, &p);
         st = passage_speed(c, r, &speeds, &p, &out->speed_km_h, &err);
         if (st == TTBI_OK) st = ttbi_campaign_fit(campaign, &p, jobs, &out->result, &err);
     }

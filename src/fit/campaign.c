@@ -375,7 +375,7 @@ static ttbi_status fit_passage(const ttbi_campaign *c, const ttbi_passage *p, in
                                   .jobs = jobs > 0 ? jobs : c->jobs,
                                   .max_iterations = c->max_iterations};
     char *train_yaml = NULL;
-    if (p->n_axles > 0 || p->n_speed_points > 0) {
+    if (p->n_axles > 0 || p->n_speed_points > 0 || p->consist != NULL) {
         TRY(campaign_train_yaml(c->case_yaml, c->case_yaml_len, c->case_path, p, &train_yaml,
                                 &spec.case_yaml_len, err));
         spec.case_yaml = train_yaml;

@@ -29,9 +29,11 @@ struct ttbi_campaign {
 };
 
 /* The base case's text (len bytes; name for messages) with its train's axles replaced by the
- * passage's (when it has some) and its speed by the passage's profile (when it has one), into
- * *out (malloc'd, out_len bytes) (campaign_train.c).  Errors: TTBI_ERR_INPUT (not YAML, no train
- * mapping, a profile's arrays not as ttbi_passage says), TTBI_ERR_NOMEM. */
+ * passage's (when it has some), its consist by the passage's (when it has one) and its speed by
+ * the passage's profile (when it has one), into *out (malloc'd, out_len bytes)
+ * (campaign_train.c).  Errors: TTBI_ERR_INPUT (not YAML, no train mapping, a profile's arrays or
+ * a consist not as ttbi_passage says, a consist without the base case's vehicle types or of a
+ * type it has not), TTBI_ERR_NOMEM. */
 ttbi_status campaign_train_yaml(const char *yaml, size_t len, const char *name,
                                 const ttbi_passage *p, char **out, size_t *out_len,
                                 ttbi_error *err);

@@ -2,18 +2,22 @@
  * campaign_train.c — a passage's train in the base case (README "Monitoring: the passage
  * runner"): the base case's YAML text with its train's axles, axles_file, vehicle_types and
  * consist removed and the passage's axles written in their place (`train.axles`, cases/README.md
- * "A train as its axles"), and with its speed keys removed and the passage's speed profile
- * written in their place (`train.speed_profile`, cases/README.md "Speeds that change"), as
- * libyaml parses and emits it.  So a passage may have any number of axles whatever the base
- * case's train is, and any speed whatever the base case's; the case loader then checks them as
- * any case's.  Numbers are written as %.17g (the caller holds the C numeric locale).
+ * "A train as its axles"), or with its train's consist replaced by the passage's consist text
+ * (base/consist_text.h) as a `train.consist` list of the base case's vehicle types, and with its
+ * speed keys removed and the passage's speed profile written in their place
+ * (`train.speed_profile`, cases/README.md "Speeds that change"), as libyaml parses and emits it.
+ * So a passage may have any number of axles or vehicles whatever the base case's train is, and
+ * any speed whatever the base case's; the case loader then checks them as any case's.  Numbers
+ * are written as %.17g (the caller holds the C numeric locale).
  */
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <yaml.h>
 
+#include "base/consist_text.h"
 #include "base/error.h"
 #include "fit/campaign.h"
 
@@ -120,6 +124,24 @@ static int add_speed_profile(yaml_document_t *d, int train, const ttbi_passage *
     return 1;
 }
 
+/* TTBI_ERR_INPUT with "ttbi_campaign_add_passage: passage ID: WHAT" (or the passage's time
+ * when it has no id). */
+TTBI_PRINTF(3, 4)
+static ttbi_status passage_fail(const ttbi_passage *p, ttbi_error *err, const char *fmt, ...)
+{
+    char what[900];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    if (p->id != NULL)
+        error_set(err, NULL, 0, 0, "ttbi_campaign_add_passage: passage %s: %s", p->id, what);
+    else
+        error_set(err, NULL, 0, 0, "ttbi_campaign_add_passage: the passage at time %g: %s",
+                  p->time, what);
+    return TTBI_ERR_INPUT;
+}
+
 /* A profile as ttbi_passage says: its arrays, exactly one coordinate, no constant speed. */
 static ttbi_status check_profile(const ttbi_passage *p, ttbi_error *err)
 {
@@ -132,13 +154,100 @@ static ttbi_status check_profile(const ttbi_passage *p, ttbi_error *err)
                                       "them (the profile against time or against x)";
     else if (p->speed_m_s != 0)
         what = "speed_m_s is not 0 beside a speed profile; expected one or the other";
-    if (what == NULL) return TTBI_OK;
-    if (p->id != NULL)
-        error_set(err, NULL, 0, 0, "ttbi_campaign_add_passage: passage %s: %s", p->id, what);
-    else
-        error_set(err, NULL, 0, 0, "ttbi_campaign_add_passage: the passage at time %g: %s",
-                  p->time, what);
-    return TTBI_ERR_INPUT;
+    return what == NULL ? TTBI_OK : passage_fail(p, err, "%s", what);
+}
+
+/* A consist as ttbi_passage says: not beside axles, its text well formed. */
+static ttbi_status check_consist(const ttbi_passage *p, ttbi_error *err)
+{
+    consist_text_item item;
+    const char *expected;
+    size_t at = 0;
+    int got;
+    if (p->consist == NULL) return TTBI_OK;
+    if (p->n_axles > 0)
+        return passage_fail(p, err, "both n_axles (%zu) and a consist are given; expected one "
+                            "train: its axles or its consist", p->n_axles);
+    while ((got = consist_text_next(p->consist, &at, &item, &expected)) == 1) continue;
+    if (got == 0) return TTBI_OK;
+    return passage_fail(p, err, "consist '%.300s' at character %zu: expected %s", p->consist,
+                        at + 1, expected);
+}
+
+/* The base case's vehicle types' names, "A, B, ..." into names. */
+static void type_names(yaml_document_t *d, int types, char *names, size_t size)
+{
+    yaml_node_t *list = yaml_document_get_node(d, types);
+    size_t n = 0;
+    names[0] = '\0';
+    for (yaml_node_item_t *i = list->data.sequence.items.start;
+         i < list->data.sequence.items.top && n < size; i++) {
+        yaml_node_t *type = yaml_document_get_node(d, *i);
+        int name = type->type == YAML_MAPPING_NODE ? value_of(d, *i, "name") : 0;
+        yaml_node_t *v = name ? yaml_document_get_node(d, name) : NULL;
+        if (v != NULL && v->type == YAML_SCALAR_NODE)
+            n += (size_t)snprintf(names + n, size - n, "%s%s", n > 0 ? ", " : "",
+                                  (const char *)v->data.scalar.value);
+    }
+}
+
+/* Whether the base case has a vehicle type named by item. */
+static int has_type(yaml_document_t *d, int types, const consist_text_item *item)
+{
+    yaml_node_t *list = yaml_document_get_node(d, types);
+    for (yaml_node_item_t *i = list->data.sequence.items.start;
+         i < list->data.sequence.items.top; i++) {
+        yaml_node_t *type = yaml_document_get_node(d, *i);
+        int name = type->type == YAML_MAPPING_NODE ? value_of(d, *i, "name") : 0;
+        yaml_node_t *v = name ? yaml_document_get_node(d, name) : NULL;
+        if (v != NULL && v->type == YAML_SCALAR_NODE && v->data.scalar.length == item->type_len &&
+            !memcmp(v->data.scalar.value, item->type, item->type_len))
+            return 1;
+    }
+    return 0;
+}
+
+/* The passage's consist (checked by check_consist) as train.consist, a block list of
+ * {type, count} of the base case's vehicle types, in place of the base case's. */
+static ttbi_status replace_consist(yaml_document_t *d, int train, const ttbi_passage *p,
+                                   ttbi_error *err)
+{
+    int types = value_of(d, train, "vehicle_types");
+    if (types == 0 || yaml_document_get_node(d, types)->type != YAML_SEQUENCE_NODE)
+        return passage_fail(p, err, "a consist needs the base case's train.vehicle_types; the "
+                            "base case's train has none (a train given as its axles?)");
+    consist_text_item item;
+    const char *expected;
+    size_t at = 0, item_at = 0;
+    for (; consist_text_next(p->consist, &at, &item, &expected) == 1; item_at = at) {
+        if (has_type(d, types, &item)) continue;
+        char names[400];
+        type_names(d, types, names, sizeof names);
+        return passage_fail(p, err, "consist '%.300s' at character %zu: unknown vehicle type "
+                            "'%.*s'; expected one of the base case's train.vehicle_types: %s",
+                            p->consist, item_at + 1, (int)item.type_len, item.type, names);
+    }
+    remove_key(d, train, "consist");
+    int list = yaml_document_add_sequence(d, NULL, YAML_BLOCK_SEQUENCE_STYLE);
+    int key = add_text(d, "consist");
+    if (!list || !key || !yaml_document_append_mapping_pair(d, train, key, list))
+        return error_nomem(err, "a passage's consist");
+    at = 0;
+    while (consist_text_next(p->consist, &at, &item, &expected) == 1) {
+        char count[24];
+        snprintf(count, sizeof count, "%ld", item.count);
+        int vehicles = yaml_document_add_mapping(d, NULL, YAML_FLOW_MAPPING_STYLE);
+        int kt = add_text(d, "type");
+        int vt = yaml_document_add_scalar(d, NULL, (yaml_char_t *)(uintptr_t)item.type,
+                                          (int)item.type_len, YAML_PLAIN_SCALAR_STYLE);
+        int kc = add_text(d, "count"), vc = add_text(d, count);
+        if (!vehicles || !kt || !vt || !kc || !vc ||
+            !yaml_document_append_mapping_pair(d, vehicles, kt, vt) ||
+            !yaml_document_append_mapping_pair(d, vehicles, kc, vc) ||
+            !yaml_document_append_sequence_item(d, list, vehicles))
+            return error_nomem(err, "a passage's consist");
+    }
+    return TTBI_OK;
 }
 
 static ttbi_status emit(yaml_document_t *d, text_buffer *b, ttbi_error *err)
@@ -167,6 +276,7 @@ ttbi_status campaign_train_yaml(const char *yaml, size_t len, const char *name,
     yaml_document_t doc;
     *out = NULL;
     TRY(check_profile(p, err));
+    TRY(check_consist(p, err));
     if (!yaml_parser_initialize(&parser)) return error_nomem(err, "a passage's case");
     yaml_parser_set_input_string(&parser, (const unsigned char *)yaml, len);
     if (!yaml_parser_load(&parser, &doc)) {
@@ -196,8 +306,13 @@ ttbi_status campaign_train_yaml(const char *yaml, size_t len, const char *name,
         yaml_document_delete(&doc);
         return error_nomem(err, "a passage's train");
     }
+    ttbi_status st = p->consist != NULL ? replace_consist(&doc, train, p, err) : TTBI_OK;
+    if (st != TTBI_OK) {
+        yaml_document_delete(&doc);
+        return st;
+    }
     text_buffer b = {0};
-    ttbi_status st = emit(&doc, &b, err); /* the emitter deletes the document */
+    st = emit(&doc, &b, err); /* the emitter deletes the document */
     if (st != TTBI_OK) {
         free(b.text);
         return st;

@@ -1,0 +1,329 @@
+/*
+ * test_passage_consist.c — a monitoring passage's train as a consist of the base case's vehicle
+ * types (README "Monitoring: the passage runner"; ttbi_passage's consist, the index's
+ * axles_file field holding TYPE*COUNT+...): a 20 m beam whose base case has two sprung-mass
+ * vehicle types (a locomotive and a wagon) and a train of one locomotive; a noiseless record
+ * made at stiffness 0.9 by the case whose consist is 2 locomotives and 3 wagons; the campaign
+ * given that consist as the text "loco*2+c80*3" fits what ttbi_calibrate fits on the case with
+ * that consist in its YAML, bit for bit, and the truth; the passage with the base case's train
+ * does not; a consist beside axles, of an unknown type, malformed, or on a base case without
+ * vehicle types is refused (the campaign unchanged); and `ttbi passages` with a consist in the
+ * index (fitted as the library does; a row of an unknown type fails alone, exit 1), and a
+ * malformed consist in the index (exit 2 at its FILE:LINE:COLUMN, before anything runs).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "assert_close.h"
+#include "cli_run.h"
+#include "scratch_dir.h"
+#include "ttbi.h"
+
+static const double TRUTH = 0.9;
+static const char *const columns[] = {"mid_disp_m"};
+static const ttbi_fit_key stiffness_key = {.key = "bridge.stiffness_factor", .lo = 0.5,
+                                           .hi = 2.0};
+#define CASE_HEAD                                                                              \
+    "name: consist-beam\n"                                                                     \
+    "bridge:\n"                                                                                \
+    "  girder: {E_Pa: 2.87e9, density_kg_m3: 2303}\n"                                          \
+    "  spans_m: [20.0]\n"                                                                      \
+    "  sections: [{x_m: 0, area_m2: 1.0, inertia_m4: 2.9}]\n"                                  \
+    "  element_length_m: 1.0\n"                                                                \
+    "  supports: [{x_m: 0, fix: [u, v]}, {x_m: 20, fix: [v]}]\n"                               \
+    "  damping: {kind: rayleigh, ratio: 0.02}\n"                                               \
+    "train:\n"                                                                                 \
+    "  vehicle_types:\n"                                                                       \
+    "    - {name: loco, kind: sprung_mass, mass_kg: 8.0e4, k_N_m: 5.0e6, length_m: 15.0}\n"     \
+    "    - {name: c80, kind: sprung_mass, mass_kg: 4.0e4, k_N_m: 2.0e6, length_m: 12.0}\n"
+#define CASE_TAIL                                                                              \
+    "  speed_km_h: 75\n"                                                                       \
+    "  start_x_m: 0.0\n"                                                                       \
+    "solver: {dt_s: 2.0e-3, past_bridge_m: 0.0}\n"                                             \
+    "outputs:\n"                                                                               \
+    "  probes:\n"                                                                              \
+    "    - {name: mid_disp, kind: bridge, x_m: 10.0, quantity: displacement}\n"
+
+static const char base_case[] = CASE_HEAD "  consist: [{type: loco, count: 1}]\n" CASE_TAIL;
+static const char consist_case[] =
+    CASE_HEAD "  consist: [{type: loco, count: 2}, {type: c80, count: 3}]\n" CASE_TAIL;
+
+static double *record_t_s, *record_values;
+static ttbi_record record;
+
+static void check(ttbi_status st, const ttbi_error *err)
+{
+    if (st != TTBI_OK) fail_msg("%s: %s:%ld:%ld: %s", ttbi_status_name(st), err->file, err->line,
+                                err->column, err->message);
+}
+
+static void scratch_path(char *path, size_t size, const char *name)
+{
+    snprintf(path, size, "%s/%s", scratch_dir(), name);
+}
+
+static void write_text(const char *name, const char *text)
+{
+    char path[512];
+    scratch_path(path, sizeof path, name);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+typedef struct {
+    size_t n, capacity;
+} collector;
+
+static int keep(void *user, double t_s, const double *values, size_t n_values)
+{
+    collector *c = user;
+    if (c->n == c->capacity || n_values < 1) return 1;
+    record_t_s[c->n] = t_s;
+    record_values[c->n++] = values[0];
+    return 0;
+}
+
+/* The record: a run of the case with the consist in its YAML at the true stiffness, also as a
+ * CSV. */
+static int setup(void **state)
+{
+    if (scratch_dir_create(state) != 0) return -1;
+    write_text("base.yaml", base_case);
+    write_text("consist.yaml", consist_case);
+    char path[512], set[64];
+    scratch_path(path, sizeof path, "consist.yaml");
+    snprintf(set, sizeof set, "bridge.stiffness_factor=%g", TRUTH);
+    const char *sets[] = {set};
+    ttbi_error err;
+    ttbi_case *c = NULL;
+    ttbi_sim *sim = NULL;
+    ttbi_stats st = {.size = sizeof st};
+    if (ttbi_case_load(path, sets, 1, &c, &err) != TTBI_OK ||
+        ttbi_sim_create(c, &sim, &err) != TTBI_OK || ttbi_sim_stats(sim, &st, &err) != TTBI_OK)
+        return fprintf(stderr, "%s\n", err.message), -1;
+    collector col = {.capacity = (size_t)st.n_steps_planned + 2};
+    record_t_s = malloc(col.capacity * sizeof *record_t_s);
+    record_values = malloc(col.capacity * sizeof *record_values);
+    if (record_t_s == NULL || record_values == NULL ||
+        ttbi_sim_set_observer(sim, keep, &col, &err) != TTBI_OK ||
+        ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err) != TTBI_OK)
+        return fprintf(stderr, "%s\n", err.message), -1;
+    ttbi_sim_free(sim);
+    ttbi_case_free(c);
+    record = (ttbi_record){.name = "consist", .n_columns = 1, .n_samples = col.n,
+                           .columns = columns, .t_s = record_t_s, .values = record_values};
+    scratch_path(path, sizeof path, "record.csv");
+    FILE *f = fopen(path, "w");
+    if (f == NULL) return -1;
+    fprintf(f, "t_s,mid_disp_m\n");
+    for (size_t j = 0; j < col.n; j++) fprintf(f, "%.17g,%.17g\n", record_t_s[j], record_values[j]);
+    fclose(f);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    free(record_t_s);
+    free(record_values);
+    return scratch_dir_remove(state);
+}
+
+static ttbi_campaign *new_campaign(const char *case_path)
+{
+    ttbi_campaign_spec spec = {.size = sizeof spec, .case_path = case_path,
+                               .keys = &stiffness_key, .n_keys = 1, .n_reference = 10,
+                               .jobs = 1};
+    ttbi_campaign *c = NULL;
+    ttbi_error err;
+    check(ttbi_campaign_create(&spec, &c, &err), &err);
+    return c;
+}
+
+static ttbi_campaign *new_base_campaign(void)
+{
+    char path[512];
+    scratch_path(path, sizeof path, "base.yaml");
+    return new_campaign(path);
+}
+
+/* ttbi_calibrate on the case with the consist in its YAML. */
+static double calibrated_consist_case(void)
+{
+    char path[512];
+    scratch_path(path, sizeof path, "consist.yaml");
+    ttbi_calibration_spec spec = {.size = sizeof spec, .case_path = path,
+                                  .keys = &stiffness_key, .n_keys = 1, .record = &record,
+                                  .jobs = 1};
+    ttbi_calibration_result r = {.size = sizeof r};
+    ttbi_error err;
+    check(ttbi_calibrate(&spec, &r, &err), &err);
+    double value = r.fitted[0].value;
+    ttbi_calibration_result_free(&r);
+    return value;
+}
+
+static void consist_as_text_fits_as_the_case_with_it(void **state)
+{
+    (void)state;
+    ttbi_error err;
+    ttbi_campaign *c = new_base_campaign();
+    ttbi_passage p = {.size = sizeof p, .id = "p1", .temperature_C = 10.0, .record = &record,
+                      .consist = "loco*2+c80*3"};
+    ttbi_passage_result r = {.size = sizeof r};
+    check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
+    double in_yaml = calibrated_consist_case();
+    print_message("the campaign's consist text fits %.17g, the case with it in its YAML %.17g, "
+                  "truth %g\n", r.fitted[0].value, in_yaml, TRUTH);
+    assert_close(r.fitted[0].value, in_yaml, 0.0, 0.0); /* bit for bit */
+    assert_close(r.fitted[0].value, TRUTH, 1e-4, 0.0);  /* a noiseless record */
+    ttbi_campaign_free(c);
+    /* the base case's train (one locomotive) is not that train */
+    c = new_base_campaign();
+    p = (ttbi_passage){.size = sizeof p, .id = "p2", .temperature_C = 10.0, .record = &record};
+    check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
+    print_message("with the base case's train: %.6f\n", r.fitted[0].value);
+    assert_true(fabs(r.fitted[0].value - TRUTH) > 1e-2);
+    ttbi_campaign_free(c);
+}
+
+static void expect_refused(ttbi_campaign *c, const ttbi_passage *p, const char *message)
+{
+    ttbi_passage_result r = {.size = sizeof r};
+    ttbi_error err;
+    assert_int_equal(ttbi_campaign_add_passage(c, p, &r, &err), TTBI_ERR_INPUT);
+    print_message("%s\n", err.message);
+    if (strstr(err.message, message) == NULL)
+        fail_msg("expected '%s' in '%s'", message, err.message);
+}
+
+static void bad_consists_are_refused(void **state)
+{
+    (void)state;
+    ttbi_campaign *c = new_base_campaign();
+    const double x_m[] = {0.0, 2.5}, load_N[] = {1.5e5, 1.5e5};
+    ttbi_passage p = {.size = sizeof p, .id = "p3", .temperature_C = 10.0, .record = &record,
+                      .n_axles = 2, .axle_x_m = x_m, .axle_load_N = load_N,
+                      .consist = "loco*2+c80*3"};
+    expect_refused(c, &p, "passage p3: both n_axles (2) and a consist are given");
+    p.n_axles = 0;
+    p.consist = "loco*2+c99*3";
+    expect_refused(c, &p, "passage p3: consist 'loco*2+c99*3' at character 8: unknown vehicle "
+                          "type 'c99'; expected one of the base case's train.vehicle_types: "
+                          "loco, c80");
+    p.consist = "loco*2+";
+    expect_refused(c, &p, "passage p3: consist 'loco*2+' at character 8: expected TYPE*COUNT");
+    p.consist = "loco*0";
+    expect_refused(c, &p, "at character 6: expected a whole number of vehicles >= 1");
+    p.consist = "loco 2";
+    expect_refused(c, &p, "at character 5: expected '*' after the type");
+    p.consist = "";
+    expect_refused(c, &p, "at character 1: expected a vehicle type's name");
+    p.id = NULL;
+    p.time = 7.0;
+    p.consist = "loco*2,c80*3";
+    expect_refused(c, &p, "the passage at time 7: consist 'loco*2,c80*3' at character 7: "
+                          "expected '+'");
+    assert_int_equal(ttbi_campaign_passage_count(c), 0);
+    ttbi_campaign_free(c);
+    /* a base case whose train is axles has no vehicle types */
+    c = new_campaign("cases/monitoring/beam.yaml");
+    p = (ttbi_passage){.size = sizeof p, .id = "p4", .temperature_C = 10.0, .record = &record,
+                       .consist = "loco*2"};
+    expect_refused(c, &p, "passage p4: a consist needs the base case's train.vehicle_types");
+    assert_int_equal(ttbi_campaign_passage_count(c), 0);
+    ttbi_campaign_free(c);
+}
+
+/* The value of column name of a CSV line (header split in names). */
+static double csv_value(const char *header, const char *line, const char *name)
+{
+    char h[4096], l[4096];
+    snprintf(h, sizeof h, "%.4095s", header);
+    snprintf(l, sizeof l, "%.4095s", line);
+    char *hs, *ls, *hn = strtok_r(h, ",\n", &hs), *ln = strtok_r(l, ",\n", &ls);
+    while (hn != NULL && ln != NULL && strcmp(hn, name) != 0) {
+        hn = strtok_r(NULL, ",\n", &hs);
+        ln = strtok_r(NULL, ",\n", &ls);
+    }
+    if (hn == NULL || ln == NULL) fail_msg("no column %s", name);
+    return strtod(ln, NULL);
+}
+
+static void write_campaign(void)
+{
+    char text[1024];
+    snprintf(text, sizeof text, "case: base.yaml\nfit: [{key: bridge.stiffness_factor, lo: 0.5, "
+             "hi: 2}]\nreference_passages: 10\npassages: index.csv\n");
+    write_text("campaign.yaml", text);
+}
+
+static void the_index_gives_a_consist(void **state)
+{
+    (void)state;
+    char args[2048], err[8192];
+    write_text("index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
+                            "a,0,10,loco*2+c80*3,,record.csv\n"
+                            "b,1,10,loco*2+c99*3,,record.csv\n");
+    write_campaign();
+    snprintf(args, sizeof args, "passages %s/campaign.yaml -o %s/out", scratch_dir(),
+             scratch_dir());
+    assert_int_equal(cli_run(args, err, sizeof err), 1);
+    print_message("%s", err);
+    assert_non_null(strstr(err, "passage b failed"));
+    assert_non_null(strstr(err, "unknown vehicle type 'c99'"));
+    char path[600], csv[16384];
+    scratch_path(path, sizeof path, "out/passages.csv");
+    assert_int_equal(cli_read_file(path, csv, sizeof csv), 0);
+    char *header = csv, *a = strchr(csv, '\n') + 1, *b = strchr(a, '\n') + 1;
+    assert_int_equal(strncmp(a, "a,", 2), 0);
+    assert_non_null(strstr(a, ",ok,"));
+    double fitted = csv_value(header, a, "bridge.stiffness_factor");
+    assert_close(fitted, calibrated_consist_case(), 1e-9, 0.0); /* %.10g */
+    assert_close(fitted, TRUTH, 1e-4, 0.0);
+    assert_int_equal(strncmp(b, "b,", 2), 0);
+    assert_non_null(strstr(b, ",failed,"));
+}
+
+static void a_malformed_consist_in_the_index_is_located(void **state)
+{
+    (void)state;
+    char args[2048], err[8192], where[700];
+    /* the field begins at column 8; its 12th character is wrong */
+    write_text("index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
+                            "a,0,10,loco*2+c80*x,,record.csv\n");
+    write_campaign();
+    snprintf(args, sizeof args, "passages %s/campaign.yaml -o %s/out_bad", scratch_dir(),
+             scratch_dir());
+    assert_int_equal(cli_run(args, err, sizeof err), 2);
+    print_message("%s", err);
+    snprintf(where, sizeof where, "%s/index.csv:2:19: axles_file 'loco*2+c80*x' is taken as a "
+             "consist", scratch_dir());
+    assert_non_null(strstr(err, where));
+    assert_non_null(strstr(err, "expected a whole number of vehicles >= 1"));
+    char dir[600];
+    scratch_path(dir, sizeof dir, "out_bad");
+    assert_int_equal(access(dir, F_OK), -1); /* nothing ran */
+    /* a type of other characters */
+    write_text("index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
+                            "a,0,10,lo.co*2,,record.csv\n");
+    assert_int_equal(cli_run(args, err, sizeof err), 2);
+    snprintf(where, sizeof where, "%s/index.csv:2:10: ", scratch_dir());
+    assert_non_null(strstr(err, where));
+    assert_non_null(strstr(err, "expected '*' after the type"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(consist_as_text_fits_as_the_case_with_it),
+        cmocka_unit_test(bad_consists_are_refused),
+        cmocka_unit_test(the_index_gives_a_consist),
+        cmocka_unit_test(a_malformed_consist_in_the_index_is_located),
+    };
+    return cmocka_run_group_tests_name("passage_consist", tests, setup, teardown);
+}
