@@ -582,6 +582,10 @@ static void the_shipped_campaign_by_the_command(void **state)
         assert_close(csv_value(header, line, "bridge.stiffness_factor"),
                      strtod(strchr(truth, ',') + 1, NULL), 0.01, 0.0);
         assert_close(csv_value(header, line, "first_alarm"), n < LOSS_FROM ? 0 : LOSS_FROM, 0, 0);
+        /* the record's one column: its peaks and their ratio, measured / predicted */
+        double measured = csv_value(header, line, "measured_peak_mid_disp_m");
+        assert_close(csv_value(header, line, "peak_ratio_mid_disp_m"),
+                     measured / csv_value(header, line, "predicted_peak_mid_disp_m"), 1e-9, 0.0);
     }
     assert_int_equal(n, N_PASSAGES);
     fclose(f);
@@ -715,9 +719,13 @@ static void bad_campaigns_and_a_failing_passage(void **state)
     snprintf(text, sizeof text, "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
              "a,0,5,%s/cases/monitoring/axles/001.csv,85.48,%s/cases/monitoring/records/001.csv\n"
              "b,1,5,,,missing.csv\n"
-             "c,2,9.52,%s/cases/monitoring/axles/002.csv,86.17,%s/cases/monitoring/records/002.csv\n",
+             "c,2,9.52,%s/cases/monitoring/axles/002.csv,86.17,%s/cases/monitoring/records/002.csv\n"
+             "d,3,5,,,other_columns.csv\n",
              cwd, cwd, cwd, cwd);
     write_text(path, text);
+    /* a record of other columns than the first's: that passage fails (one set of peak columns) */
+    snprintf(path, sizeof path, "%s/other_columns.csv", scratch_dir());
+    write_text(path, "t_s,quarter_disp_m\n0,0\n0.01,1e-4\n0.02,2e-4\n");
     snprintf(path, sizeof path, "%s/some.yaml", scratch_dir());
     snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
              "bridge.stiffness_factor, lo: 0.5, hi: 2}]\nreference_passages: 10\npassages: "
@@ -731,11 +739,12 @@ static void bad_campaigns_and_a_failing_passage(void **state)
     int ok = 0, failed = 0;
     while (fgets(text, sizeof text, f)) {
         ok += strstr(text, ",ok,") != NULL;
-        failed += strncmp(text, "b,", 2) == 0 && strstr(text, ",failed,") != NULL;
+        failed += (!strncmp(text, "b,", 2) || !strncmp(text, "d,", 2)) &&
+                  strstr(text, ",failed,") != NULL;
     }
     fclose(f);
     assert_int_equal(ok, 2);
-    assert_int_equal(failed, 1);
+    assert_int_equal(failed, 2);
 }
 
 int main(void)

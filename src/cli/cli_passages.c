@@ -379,6 +379,7 @@ int cli_passages(int argc, char **argv)
     campaign_file c = {.jobs = (int)jobs};
     int code = read_campaign(path, &c);
     if (code == EXIT_OK) code = read_index(&c);
+    if (code == EXIT_OK) passages_read_columns(&c);
     if (code == EXIT_OK) code = check_spec(&c);
     if (code == EXIT_OK && mpi) code = passages_run_mpi(&c, dir);
     else if (code == EXIT_OK) {

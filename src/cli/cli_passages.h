@@ -38,6 +38,8 @@ typedef struct {
     int jobs;               /* -j: fits or runs at once (1 without -j) */
     index_row *rows;
     size_t n_rows;
+    char columns[TTBI_FIT_MAX_COLUMNS][128];  /* the records' columns (the first that loads) */
+    size_t n_columns;
 } campaign_file;
 
 /* One passage's fit as one block of plain data (MPI ranks send it as bytes: the ranks run the
@@ -77,6 +79,9 @@ int passages_commit(const campaign_file *c, passages_output *o, const index_row 
  * (code if not EXIT_OK; 1 when some passage failed). */
 int passages_close(const campaign_file *c, const char *dir, passages_output *o, int code);
 
+/* c->columns from the first passage whose record loads (none: 0 columns; every passage then
+ * fails on its own record) (cli_passages_run.c). */
+void passages_read_columns(campaign_file *c);
 /* Row r's files read and fitted by ttbi_campaign_fit (jobs runs at once) into *out
  * (cli_passages_run.c). */
 void passages_fit(const campaign_file *c, const ttbi_campaign *campaign, const index_row *r,

@@ -48,7 +48,10 @@ static void write_header(FILE *f, const campaign_file *c)
     for (size_t k = 0; k < c->n_keys; k++)
         fprintf(f, ",%s,%s_se,%s_law,%s_z,%s_ewma,%s_limit", c->key_names[k], c->key_names[k],
                 c->key_names[k], c->key_names[k], c->key_names[k], c->key_names[k]);
-    fputs(",measured_peak_0,predicted_peak_0,fitted_peak_0,alarm,first_alarm,damage\n", f);
+    for (size_t j = 0; j < c->n_columns; j++)
+        fprintf(f, ",measured_peak_%s,predicted_peak_%s,fitted_peak_%s,peak_ratio_%s",
+                c->columns[j], c->columns[j], c->columns[j], c->columns[j]);
+    fputs(",alarm,first_alarm,damage\n", f);
 }
 
 static void write_row(FILE *f, const campaign_file *c, const index_row *r, double speed_km_h,
@@ -72,9 +75,12 @@ static void write_row(FILE *f, const campaign_file *c, const index_row *r, doubl
                       ch ? p->limit[k] : NAN};
         for (int i = 0; i < 6; i++) fputc(',', f), print_number(f, w[i]);
     }
-    double peaks[] = {p ? p->measured_peak[0] : NAN, p ? p->predicted_peak[0] : NAN,
-                      p ? p->fitted_peak[0] : NAN};
-    for (int i = 0; i < 3; i++) fputc(',', f), print_number(f, peaks[i]);
+    for (size_t j = 0; j < c->n_columns; j++) {
+        double peaks[] = {p ? p->measured_peak[j] : NAN, p ? p->predicted_peak[j] : NAN,
+                          p ? p->fitted_peak[j] : NAN,
+                          p ? p->measured_peak[j] / p->predicted_peak[j] : NAN};
+        for (int i = 0; i < 4; i++) fputc(',', f), print_number(f, peaks[i]);
+    }
     fprintf(f, ",%d,%zu,", p ? p->alarm : 0, p ? p->first_alarm : (size_t)0);
     print_number(f, p ? p->damage : NAN);
     fputc('\n', f);

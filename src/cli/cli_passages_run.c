@@ -136,6 +136,44 @@ static ttbi_status passage_speed(const campaign_file *c, const index_row *r, spe
     return TTBI_OK;
 }
 
+void passages_read_columns(campaign_file *c)
+{
+    c->n_columns = 0;
+    for (size_t i = 0; i < c->n_rows; i++) {
+        char path[1600];
+        ttbi_record *record = NULL;
+        ttbi_error err = {0};
+        passages_relative(c, c->rows[i].record_file, path, sizeof path);
+        if (ttbi_record_load(path, &record, &err) != TTBI_OK) continue;
+        for (size_t j = 0; j < record->n_columns && j < TTBI_FIT_MAX_COLUMNS; j++)
+            snprintf(c->columns[j], sizeof c->columns[j], "%s", record->columns[j]);
+        c->n_columns = record->n_columns;
+        ttbi_record_free(record);
+        return;
+    }
+}
+
+/* Whether record has the campaign's columns (passages.csv has one set of peak columns). */
+static ttbi_status same_columns(const campaign_file *c, const ttbi_record *record,
+                                ttbi_error *err)
+{
+    int same = record->n_columns == c->n_columns;
+    for (size_t j = 0; same && j < c->n_columns; j++)
+        same = !strcmp(record->columns[j], c->columns[j]);
+    if (same) return TTBI_OK;
+    char theirs[600] = "", ours[600] = "";
+    for (size_t j = 0; j < record->n_columns; j++)
+        snprintf(theirs + strlen(theirs), sizeof theirs - strlen(theirs), "%s%s", j ? ", " : "",
+                 record->columns[j]);
+    for (size_t j = 0; j < c->n_columns; j++)
+        snprintf(ours + strlen(ours), sizeof ours - strlen(ours), "%s%s", j ? ", " : "",
+                 c->columns[j]);
+    snprintf(err->message, sizeof err->message, "%.300s: the columns %.300s; expected the "
+             "campaign's (its first record's): %.300s", record->name ? record->name : "record",
+             theirs, ours);
+    return TTBI_ERR_INPUT;
+}
+
 void passages_fit(const campaign_file *c, const ttbi_campaign *campaign, const index_row *r,
                   int jobs, passage_fit *out)
 {
@@ -156,6 +194,7 @@ void passages_fit(const campaign_file *c, const ttbi_campaign *campaign, const i
     if (st == TTBI_OK) {
         passages_relative(c, r->record_file, path, sizeof path);
         st = ttbi_record_load(path, &record, &err);
+        if (st == TTBI_OK) st = same_columns(c, record, &err);
     }
     if (st == TTBI_OK) {
         ttbi_passage p = {.size = sizeof p, .id = r->id, .time = r->time,
