@@ -58,12 +58,16 @@ ifeq ($(SANITIZE),address)
 TEST_BIN := $(filter-out $(BUILD)/tests/test_out_of_memory_anywhere $(BUILD)/tests/test_gsl_errors,\
   $(TEST_BIN))
 endif
-TEST_SUPPORT := $(filter-out $(TEST_SRC),$(wildcard tests/*.c))
+# The support objects linked into every test program; the failing allocator (it replaces malloc
+# for the whole process) only into the two programs that use it, and neither under ASan.
+FAILING_ALLOCATOR := tests/failing_allocator.c
+FAILING_ALLOCATOR_OBJ := $(BUILD)/obj/tests/failing_allocator.o
+TEST_SUPPORT := $(filter-out $(TEST_SRC) $(FAILING_ALLOCATOR),$(wildcard tests/*.c))
 TEST_SUPPORT_OBJ := $(TEST_SUPPORT:tests/%.c=$(BUILD)/obj/tests/%.o)
 
 .PHONY: all deps test baseline test-prefix check-layers bench paper plots clean install uninstall FORCE asan valgrind \
   fuzz
-.SECONDARY: $(TEST_SUPPORT_OBJ)
+.SECONDARY: $(TEST_SUPPORT_OBJ) $(FAILING_ALLOCATOR_OBJ)
 
 all: $(BUILD)/ttbi $(BUILD)/libttbi.a $(BUILD)/libttbi.so $(BUILD)/$(SONAME)
 
@@ -154,6 +158,10 @@ $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(BUILD)/libttbi.a
 
 # Allocation failures injected into the library's own code (the static library's objects).
 $(BUILD)/tests/test_alloc_failure: TEST_LDFLAGS = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free
+# Every allocation of the process failing in turn (tests/failing_allocator.c).
+$(BUILD)/tests/test_out_of_memory_anywhere $(BUILD)/tests/test_gsl_errors: $(FAILING_ALLOCATOR_OBJ)
+$(BUILD)/tests/test_out_of_memory_anywhere $(BUILD)/tests/test_gsl_errors: \
+  TEST_EXTRA_OBJ = $(FAILING_ALLOCATOR_OBJ)
 
 # The fuzz targets, built with this compiler and renamed, replay their seeds and regression
 # inputs inside make test (tests/test_fuzz_regressions.c).
@@ -336,5 +344,5 @@ fuzz:
 	@status=0; for t in $(FUZZ_TARGETS); do \
 	  $(MAKE) --no-print-directory fuzz-run-$$t || status=1; done; exit $$status
 
--include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) \
+-include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(FAILING_ALLOCATOR_OBJ:.o=.d) \
   $(TEST_BIN:=.d)

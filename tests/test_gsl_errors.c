@@ -2,16 +2,13 @@
  * test_gsl_errors.c — a GSL error is a status, never an abort, in a program that links only the
  * modal bridge's path of the static library (base/gsl_errors.h): no calibration (the object that
  * alone turned GSL's handler off before), yet the handler is off from the start; an invalid spline
- * and every allocation failing inside modal_bridge_create (ours and GSL's: this program replaces
- * malloc & co. for the whole process, as test_out_of_memory_anywhere.c does) return statuses and
+ * and every allocation failing inside modal_bridge_create (ours and GSL's: failing_allocator.c replaces
+ * malloc & co. for the whole process, as in test_out_of_memory_anywhere.c) return statuses and
  * leave nothing of ours allocated (GSL 2.7's gsl_linalg_solve_symm_tridiag, under gsl_spline_init,
  * loses its other three work arrays when one of the four fails: those are counted, reported and
  * released, not failed); a modal case loads and runs through ttbi_case_load and ttbi_sim_*, its
  * peak against the quasi-static closed form.
  */
-#define _GNU_SOURCE /* dladdr */
-#include <dlfcn.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +17,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "assert_close.h"
+#include "failing_allocator.h"
 #include "model/modal_bridge.h"
 #include "run_dir.h"
 #include "ttbi.h"
@@ -27,104 +25,6 @@
 /* A weak reference does not take calibrate.o out of the archive: NULL unless something else
  * linked it. */
 #pragma weak ttbi_calibrate
-
-void *__libc_malloc(size_t size);
-void *__libc_calloc(size_t n, size_t size);
-void *__libc_realloc(void *p, size_t size);
-void __libc_free(void *p);
-
-enum { MAX_LIVE = 1024 };
-static int armed;            /* counting (and failing) the allocations */
-static long n_calls;         /* allocations since armed */
-static long fail_at;         /* the allocation (1-based) that fails; 0: none */
-static const void *fail_caller; /* who asked for the allocation that failed */
-static struct {
-    void *p;
-    const void *caller;
-} live[MAX_LIVE];               /* blocks handed out while armed and not yet freed */
-
-static void remember(void *p, const void *caller)
-{
-    if (!armed || p == NULL) return;
-    for (int i = 0; i < MAX_LIVE; i++)
-        if (live[i].p == NULL) {
-            live[i].p = p;
-            live[i].caller = caller;
-            return;
-        }
-    abort(); /* the test's table is too small */
-}
-
-static void forget(const void *p)
-{
-    for (int i = 0; p != NULL && i < MAX_LIVE; i++)
-        if (live[i].p == p) live[i].p = NULL;
-}
-
-static int n_live(void)
-{
-    int n = 0;
-    for (int i = 0; i < MAX_LIVE; i++) n += live[i].p != NULL;
-    return n;
-}
-
-static int in_gsl(const void *address)
-{
-    Dl_info mine, gsl;
-    return dladdr(address, &mine) != 0 && dladdr((const void *)gsl_spline_init, &gsl) != 0 &&
-           mine.dli_fbase == gsl.dli_fbase;
-}
-
-/* GSL's own loss: the failure and every block left are GSL's.  Released, so that the next round
- * starts from nothing. */
-static int only_gsl_lost(void)
-{
-    if (!in_gsl(fail_caller)) return 0;
-    for (int i = 0; i < MAX_LIVE; i++)
-        if (live[i].p != NULL && !in_gsl(live[i].caller)) return 0;
-    for (int i = 0; i < MAX_LIVE; i++) free(live[i].p);
-    return 1;
-}
-
-/* Is this the allocation to fail?  It fails as the C library's would, with ENOMEM. */
-static int fails_now(const void *caller)
-{
-    if (!(armed && ++n_calls == fail_at)) return 0;
-    fail_caller = caller;
-    errno = ENOMEM;
-    return 1;
-}
-
-#define CALLER __builtin_return_address(0)
-
-void *malloc(size_t size)
-{
-    void *p = fails_now(CALLER) ? NULL : __libc_malloc(size);
-    remember(p, CALLER);
-    return p;
-}
-
-void *calloc(size_t n, size_t size)
-{
-    void *p = fails_now(CALLER) ? NULL : __libc_calloc(n, size);
-    remember(p, CALLER);
-    return p;
-}
-
-void *realloc(void *old, size_t size)
-{
-    if (fails_now(CALLER)) return NULL;
-    void *p = __libc_realloc(old, size);
-    if (p != NULL) forget(old);
-    remember(p, CALLER);
-    return p;
-}
-
-void free(void *p)
-{
-    forget(p);
-    __libc_free(p);
-}
 
 /* Three sine modes of a 25 m deck at 13 points. */
 enum { N_MODES = 3, N_X = 13 };
@@ -177,28 +77,29 @@ static void test_every_allocation_failing(void **state)
     sine_shapes(x_m, phi);
     modal_bridge mb;
     ttbi_error err;
-    n_calls = fail_at = 0;
-    armed = 1;
+    failing_allocator_arm(0);
     ttbi_status st = modal_bridge_create(N_MODES, f_Hz, zeta, mass_kg, N_X, x_m, phi, 25.0, &mb,
                                          &err);
     modal_bridge_free(&mb);
-    armed = 0;
+    failing_allocator_disarm();
     assert_int_equal(st, TTBI_OK);
-    assert_int_equal(n_live(), 0);
-    long n_total = n_calls, n_gsl_losses = 0;
+    assert_int_equal(failing_allocator_live(), 0);
+    long n_total = failing_allocator_calls(), n_gsl_losses = 0;
     assert_true(n_total > 5 + N_MODES); /* our copies and splines array, then GSL's per mode */
-    for (fail_at = 1; fail_at <= n_total; fail_at++) {
-        n_calls = 0;
-        armed = 1;
+    for (long fail_at = 1; fail_at <= n_total; fail_at++) {
+        failing_allocator_arm(fail_at);
         st = modal_bridge_create(N_MODES, f_Hz, zeta, mass_kg, N_X, x_m, phi, 25.0, &mb, &err);
-        armed = 0;
+        failing_allocator_disarm();
         if (st != TTBI_ERR_NOMEM)
             fail_msg("allocation %ld of %ld: status %d: %s", fail_at, n_total, st, err.message);
         assert_true(strlen(err.message) > 0);
-        if (n_live() == 0) continue;
-        if (!only_gsl_lost())
-            fail_msg("allocation %ld of %ld: %d blocks left", fail_at, n_total, n_live());
+        if (failing_allocator_live() == 0) continue;
+        /* GSL's own loss: the failure and every block left are GSL's. */
+        if (!failing_allocator_only_lost_in((const void *)gsl_spline_init))
+            fail_msg("allocation %ld of %ld: %ld blocks left", fail_at, n_total,
+                     failing_allocator_live());
         n_gsl_losses++;
+        failing_allocator_release();
     }
     printf("modal_bridge_create: %ld allocations, each failing in turn a status; %ld with blocks "
            "lost inside GSL\n", n_total, n_gsl_losses);
