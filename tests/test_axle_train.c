@@ -265,16 +265,6 @@ static ttbi_status load_case(const char *yaml, ttbi_error *err)
     return st;
 }
 
-static void write_file(const char *name, const char *text)
-{
-    char path[256];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
-
 /* An input error at line:column of file (a name in dir, or the case) containing what. */
 static void expect_error(const char *axles_block, const char *file, long line, long column,
                          const char *what)
@@ -309,7 +299,7 @@ static void test_bad_axle_lists(void **state)
     expect_error("[{x_m: 1, load_N: 1e5}]", "case.yaml", 14, 17, "the first axle's x_m is 1 m");
     expect_error("[]", "case.yaml", 14, 10, "train.axles: empty list");
     /* the same in a table: file, line and column of the field */
-    write_file("unsorted.csv", "x_m,load_N\n0,1e5\n# a comment\n3,1e5\n2.5,1e5\n");
+    write_text_file_in(dir, "unsorted.csv", "x_m,load_N\n0,1e5\n# a comment\n3,1e5\n2.5,1e5\n");
     expect_error("[{x_m: 0, load_N: 1e5}]\n  axles_file: unsorted.csv", "case.yaml", 15, 3,
                  "train: 'axles' and 'axles_file' are mutually exclusive");
     char *yaml = beam_with_axles("[]");
@@ -329,7 +319,7 @@ static void test_bad_axle_lists(void **state)
         {"header.csv", "x,load\n0,1e5\n", "expected the header \"x_m,load_N\"", 1, 1},
     };
     for (size_t i = 0; i < sizeof tables / sizeof *tables; i++) {
-        write_file(tables[i].file, tables[i].text);
+        write_text_file_in(dir, tables[i].file, tables[i].text);
         char block[128];
         size_t pre = (size_t)(at - yaml);
         snprintf(block, sizeof block, "  axles_file: %s", tables[i].file);

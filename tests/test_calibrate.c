@@ -24,6 +24,7 @@
 #include "case_builders.h"
 #include "cli_run.h"
 #include "scratch_dir.h"
+#include "text_file.h"
 #include "ttbi.h"
 
 static const char *const small_case = "cases/small-system.yaml";
@@ -401,14 +402,6 @@ static void test_bad_spec_is_an_input_error(void **state)
     }
 }
 
-static void write_text(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
-
 static void test_record_from_csv(void **state)
 {
     (void)state;
@@ -416,7 +409,7 @@ static void test_record_from_csv(void **state)
     ttbi_record *r;
     ttbi_error err;
     snprintf(path, sizeof path, "%s/rec.csv", scratch_dir());
-    write_text(path, "# a record\nbridge_midspan_disp_m, t_s\n1.5e-3, 0.0\n2.5e-3, 0.5\n\n");
+    write_text_file(path, "# a record\nbridge_midspan_disp_m, t_s\n1.5e-3, 0.0\n2.5e-3, 0.5\n\n");
     assert_int_equal(ttbi_record_load(path, &r, &err), TTBI_OK);
     assert_int_equal(r->n_columns, 1);
     assert_int_equal(r->n_samples, 2);
@@ -424,12 +417,12 @@ static void test_record_from_csv(void **state)
     assert_close(r->t_s[1], 0.5, 0, 0);
     assert_close(r->values[1], 2.5e-3, 0, 0);
     ttbi_record_free(r);
-    write_text(path, "t_s,bridge_midspan_disp_m\n0.0,1e-3\n0.5,abc\n");
+    write_text_file(path, "t_s,bridge_midspan_disp_m\n0.0,1e-3\n0.5,abc\n");
     assert_int_equal(ttbi_record_load(path, &r, &err), TTBI_ERR_INPUT);
     assert_null(r);
     assert_int_equal(err.line, 3);
     assert_int_equal(err.column, 5);
-    write_text(path, "t_s,bridge_midspan_disp_m\n0.5,1e-3\n0.5,2e-3\n");
+    write_text_file(path, "t_s,bridge_midspan_disp_m\n0.5,1e-3\n0.5,2e-3\n");
     assert_int_equal(ttbi_record_load(path, &r, &err), TTBI_ERR_INPUT);
     assert_non_null(strstr(err.message, "increasing"));
 }
@@ -451,13 +444,13 @@ static void test_cli_bad_input_exits_2_and_writes_nothing(void **state)
     char rec[256], dir[256], args[1024];
     snprintf(rec, sizeof rec, "%s/cli_rec.csv", scratch_dir());
     snprintf(dir, sizeof dir, "%s/cli_out", scratch_dir());
-    write_text(rec, "t_s,bridge_midspan_disp_m\n0.0,0.0\n0.5,1e-3\n1.0,0.0\n");
+    write_text_file(rec, "t_s,bridge_midspan_disp_m\n0.0,0.0\n0.5,1e-3\n1.0,0.0\n");
     snprintf(args, sizeof args, "%s --measured %s --fit bridge.stifness_factor", small_case, rec);
     expect_exit_2(args, "not a numeric key", dir);
     snprintf(args, sizeof args, "%s --measured %s --fit bridge.stiffness_factor=2:1", small_case,
              rec);
     expect_exit_2(args, "LO < HI", dir);
-    write_text(rec, "t_s,carbody_disp_m\n0.0,0.0\n0.5,1e-3\n1.0,0.0\n");
+    write_text_file(rec, "t_s,carbody_disp_m\n0.0,0.0\n0.5,1e-3\n1.0,0.0\n");
     snprintf(args, sizeof args, "%s --measured %s --fit bridge.stiffness_factor", small_case, rec);
     expect_exit_2(args, "'carbody_disp_m' is not a probe of the case", dir);
     snprintf(args, sizeof args, "%s --peak bridge_midspan_disp=abc --fit bridge.stiffness_factor",
@@ -478,7 +471,7 @@ static void test_cli_peak_fit_writes_its_files(void **state)
     char yaml[256], dir[256], args[1024], out[8192];
     snprintf(yaml, sizeof yaml, "%s/slow-beam.yaml", scratch_dir());
     snprintf(dir, sizeof dir, "%s/peak_fit", scratch_dir());
-    write_text(yaml, beam_yaml);
+    write_text_file(yaml, beam_yaml);
     double peak = 56407.5 * pow(25.0, 3) / (48 * 2.87e9 * 2.9 * 0.85);
     snprintf(args, sizeof args, "calibrate %s --peak midspan=%.9g --fit "
              "bridge.stiffness_factor=0.5:2 -o %s -j 1", yaml, peak, dir);
@@ -508,7 +501,7 @@ static void test_cli_fit_at_a_bound_exits_3(void **state)
     char yaml[256], dir[256], args[1024], out[8192], text[8192], path[512];
     snprintf(yaml, sizeof yaml, "%s/quick-beam.yaml", scratch_dir());
     snprintf(dir, sizeof dir, "%s/bound_fit", scratch_dir());
-    write_text(yaml, quick_beam_yaml);
+    write_text_file(yaml, quick_beam_yaml);
     double peak = 56407.5 * pow(25.0, 3) / (48 * 2.87e9 * 2.9 * 0.5);
     snprintf(args, sizeof args, "calibrate %s --peak midspan=%.9g --fit "
              "bridge.stiffness_factor=0.8:1.2 -o %s -j 1", yaml, peak, dir);
@@ -535,7 +528,7 @@ static void test_cli_plot_overlays_a_record(void **state)
     char run[256], rec[256], args[1024], out[8192];
     snprintf(run, sizeof run, "%s/overlay_run", scratch_dir());
     snprintf(rec, sizeof rec, "%s/overlay.csv", scratch_dir());
-    write_text(rec, "t_s,bridge_midspan_disp_m\n0.0,0.0\n1.0,1e-3\n2.0,0.0\n");
+    write_text_file(rec, "t_s,bridge_midspan_disp_m\n0.0,0.0\n1.0,1e-3\n2.0,0.0\n");
     snprintf(args, sizeof args, "run %s -o %s --set solver.t_end_s=0.5", small_case, run);
     assert_int_equal(cli_run(args, out, sizeof out), 0);
     snprintf(args, sizeof args, "plot %s --measured %s", run, rec);

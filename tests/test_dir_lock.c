@@ -24,22 +24,13 @@
 #include "base/safe_file.h"
 #include "cli_run.h"
 #include "scratch_dir.h"
+#include "text_file.h"
 #include "ttbi.h"
 
 static void make_dir(const char *name, char *path, size_t n)
 {
     snprintf(path, n, "%s/%s", scratch_dir(), name);
     assert_int_equal(mkdir(path, 0777), 0);
-}
-
-static void write_text(const char *dir, const char *name, const char *text)
-{
-    char path[512];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
 }
 
 static void read_text(const char *dir, const char *name, char *buf, size_t n)
@@ -248,8 +239,8 @@ static void test_run_into_a_directory_in_use(void **state)
     (void)state;
     char dir[256], text[4096];
     make_dir("library", dir, sizeof dir);
-    write_text(dir, "summary.yaml", "case: \"an earlier run\"\ncomplete: true\n");
-    write_text(dir, "irregularity_psd.csv", "omega_rad_m,S\n");
+    write_text_file_in(dir, "summary.yaml", "case: \"an earlier run\"\ncomplete: true\n");
+    write_text_file_in(dir, "irregularity_psd.csv", "omega_rad_m,S\n");
     const char *sets[] = {"solver.t_end_s=0.5"};
     ttbi_case *c = NULL;
     ttbi_sim *sim = NULL;

@@ -18,20 +18,13 @@
 #include "assert_close.h"
 #include "cli_run.h"
 #include "scratch_dir.h"
+#include "text_file.h"
 
 enum { TEXT_MAX = 1 << 16 };
 
 /* The group's trains per day: the train's per_day times the factor's (the second axis). */
 static const double train_per_day[2] = {6.0, 1.5}, factor_per_day[2] = {2.0, 1.0};
 static const double damage_used = 0.25;
-
-static void write_file(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
 
 static void write_study(const char *path, const char *traffic)
 {
@@ -51,7 +44,7 @@ static void write_study(const char *path, const char *traffic)
              "      - {name: once, set: {}}\n"
              "seeds: {count: 2, first: 1}\n"
              "%s\n", top, traffic);
-    write_file(path, text);
+    write_text_file(path, text);
 }
 
 /* The number after the first "key" at or after from in text. */
@@ -155,7 +148,7 @@ static void expect_bad(const char *traffic, const char *variant_per_day, long li
         char fixed[TEXT_MAX];
         snprintf(fixed, sizeof fixed, "%.*sper_day: %s%s", (int)(p - text), text, variant_per_day,
                  p + strlen("per_day: 6"));
-        write_file(study, fixed);
+        write_text_file(study, fixed);
     }
     snprintf(args, sizeof args, "sweep '%s' -o '%s'", study, dir);
     int rc = cli_run(args, err, sizeof err);
@@ -179,7 +172,7 @@ static void test_bad_traffic(void **state)
     snprintf(text, sizeof text, "base: %s/tests/data/case_psd.yaml\n"
                                 "axes: [{name: train, variants: [{name: a, per_day: 2}]}]\n"
                                 "traffic: {}\n", top);
-    write_file(study, text);
+    write_text_file(study, text);
     snprintf(args, sizeof args, "sweep '%s' -o '%s/no_fatigue'", study, scratch_dir());
     assert_int_equal(cli_run(args, err, sizeof err), 2);
     snprintf(where, sizeof where, "%s:3:10:", study);

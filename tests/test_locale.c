@@ -19,6 +19,7 @@
 #include "cli_run.h"
 #include "host_locale.h"
 #include "scratch_dir.h"
+#include "text_file.h"
 #include "ttbi.h"
 
 enum { PROFILE_ROWS = 401, RECORD_ROWS = 50, MAX_PROBES = 8 };
@@ -42,14 +43,6 @@ static int c_locale(void **state)
 {
     (void)state;
     return setlocale(LC_ALL, "C") == NULL ? -1 : 0;
-}
-
-static void write_file(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    assert_int_equal(fclose(f), 0);
 }
 
 /* A profile from x = -100.000 m every 0.5 m, three decimals as a surveyor's file has them. */
@@ -178,7 +171,7 @@ static void test_record_loads_the_same(void **state)
         disp_m[i] = strtod(d_text, NULL);
         p += sprintf(p, "%s,%s\n", t_text, d_text);
     }
-    write_file(path, text);
+    write_text_file(path, text);
     host_locale_enter();
     ttbi_record *r;
     ttbi_error err;
@@ -238,7 +231,7 @@ static void test_cli_ignores_the_environment_locale(void **state)
     write_profile(path_c);
     case_on_profile(path_c, yaml, sizeof yaml);
     snprintf(path_host, sizeof path_host, "%s/case.yaml", scratch_dir());
-    write_file(path_host, yaml);
+    write_text_file(path_host, yaml);
     const char *env[] = {"C", HOST_LOCALE};
     for (int k = 0; k < 2; k++) {
         setenv("LC_ALL", env[k], 1);

@@ -27,16 +27,6 @@ static const double decel = 8.0; /* m/s², braking */
 
 static char dir[] = "/tmp/ttbi_speed_XXXXXX";
 
-static void write_file(const char *name, const char *text)
-{
-    char path[256];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
-
 /* cases/<name>.yaml with its train's speed line replaced by `speed` and its solver block by
  * `solver`, loaded as dir/case.yaml (so that tables are found beside it). */
 static ttbi_status load_variant(const char *name, const char *speed, const char *solver,
@@ -173,7 +163,7 @@ static void test_time_table_equals_acceleration(void **state)
     char table[128];
     snprintf(table, sizeof table, "t_s,v_m_s\n0,%.17g\n0.6,%.17g\n# held beyond\n1.2,%.17g\n",
              v0, v0 - 0.6 * decel, v0 - 1.2 * decel);
-    write_file("braking.csv", table);
+    write_text_file_in(dir, "braking.csv", table);
     ttbi_sim *sim = sim_of("beam-moving-force", "  speed_profile_file: braking.csv",
                            "  dt_s: 1.0e-3\n  t_end_s: 1.0\n");
     const case_train *tr = &sim_system(sim)->c->train;
@@ -202,7 +192,7 @@ static void test_inline_list_equals_table(void **state)
     char table[160], list[256];
     double v[] = {v0, v0 - 0.6 * decel, v0 - 1.2 * decel};
     snprintf(table, sizeof table, "t_s,v_m_s\n0,%.17g\n0.6,%.17g\n1.2,%.17g\n", v[0], v[1], v[2]);
-    write_file("braking_t.csv", table);
+    write_text_file_in(dir, "braking_t.csv", table);
     snprintf(list, sizeof list, "  speed_profile: [{t_s: 0, v_m_s: %.17g}, {t_s: 0.6, v_m_s: "
              "%.17g},\n                  {v_m_s: %.17g, t_s: 1.2}]", v[0], v[1], v[2]);
     const char *solver = "  dt_s: 1.0e-3\n  t_end_s: 1.0\n";
@@ -220,7 +210,7 @@ static void test_inline_list_equals_table(void **state)
     assert_true(fabs(w_run[n / 2]) > 1e-4); /* a history, not zeros */
     ttbi_sim_free(from_file);
     ttbi_sim_free(from_list);
-    write_file("braking_x.csv", "x_m,v_m_s\n-10,32\n5,30\n20,12\n");
+    write_text_file_in(dir, "braking_x.csv", "x_m,v_m_s\n-10,32\n5,30\n20,12\n");
     ttbi_case *cf, *cl;
     ttbi_error err;
     const char *to_end = "  dt_s: 1.0e-3\n  past_bridge_m: 0\n";
@@ -244,7 +234,7 @@ static void test_position_table_integrates_dx_over_v(void **state)
 {
     (void)state;
     /* rows before the start (x = 0) and beyond the bridge; v from 30 down to 12 m/s */
-    write_file("by_x.csv", "x_m,v_m_s\n-10,32\n5,30\n20,12\n40,12\n");
+    write_text_file_in(dir, "by_x.csv", "x_m,v_m_s\n-10,32\n5,30\n20,12\n40,12\n");
     ttbi_case *c;
     ttbi_error err;
     assert_int_equal(load_variant("beam-moving-force", "  speed_profile_file: by_x.csv",
@@ -403,11 +393,11 @@ static void test_profiles_that_stop_or_are_bad(void **state)
     expect_refused("beam-moving-force", "  speed_m_s: 27.78\n  acceleration_m_s2: -10",
                    "  dt_s: 1.0e-3\n  t_end_s: 3\n", "case.yaml", 18, 22,
                    "before the run ends (solver.t_end_s)");
-    write_file("stop.csv", "t_s,v_m_s\n0,20\n0.5,0\n1,10\n");
+    write_text_file_in(dir, "stop.csv", "t_s,v_m_s\n0,20\n0.5,0\n1,10\n");
     expect_refused("beam-moving-force", "  speed_profile_file: stop.csv", to_end, "case.yaml",
                    17, 23, "train.speed_profile_file: the speed reaches 0 at t = 0.5 s");
     /* faster than one element per step at the highest speed (0.5 m elements, 1 ms) */
-    write_file("fast.csv", "t_s,v_m_s\n0,20\n1,600\n");
+    write_text_file_in(dir, "fast.csv", "t_s,v_m_s\n0,20\n1,600\n");
     expect_refused("beam-moving-force", "  speed_profile_file: fast.csv", to_end, "fast.csv",
                    3, 3, "v_m_s 600 m/s is beyond any railway");
     /* 0.015 s at 27.78 m/s: 0.42 m per step; at 36.2 m/s, 30 m later, 0.54 m > 0.5 m */
@@ -430,7 +420,7 @@ static void test_profiles_that_stop_or_are_bad(void **state)
     };
     for (size_t i = 0; i < sizeof tables / sizeof *tables; i++) {
         char speed[96];
-        write_file(tables[i].file, tables[i].text);
+        write_text_file_in(dir, tables[i].file, tables[i].text);
         snprintf(speed, sizeof speed, "  speed_profile_file: %s", tables[i].file);
         expect_refused("beam-moving-force", speed, to_end, tables[i].file, tables[i].line,
                        tables[i].column, tables[i].what);

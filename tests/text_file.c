@@ -1,5 +1,6 @@
 /*
- * text_file.c — a whole file read into memory for the tests (text_file.h).
+ * text_file.c — a whole file read into memory, and a text written to a file, for the tests
+ * (text_file.h).
  */
 #include "text_file.h"
 
@@ -20,4 +21,20 @@ char *read_text_file(const char *path)
     assert_int_equal(fread(text, 1, (size_t)n, f), (size_t)n);
     fclose(f);
     return text;
+}
+
+void write_text_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    if (f == NULL) fail_msg("cannot create %s", path);
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
+void write_text_file_in(const char *dir, const char *name, const char *text)
+{
+    char path[4096];
+    int n = snprintf(path, sizeof path, "%s/%s", dir, name);
+    assert_true(n > 0 && (size_t)n < sizeof path);
+    write_text_file(path, text);
 }

@@ -1,11 +1,15 @@
 /*
- * text_file.h — a whole file read into memory for the tests (NUL-terminated; cmocka assertion
- * on failure).
+ * text_file.h — a whole file read into memory, and a text written to a file, for the tests
+ * (cmocka assertion on failure).
  */
 #ifndef TTBI_TEST_TEXT_FILE_H
 #define TTBI_TEST_TEXT_FILE_H
 
 /* The file's content, malloc'd and NUL-terminated; the caller frees it. */
 char *read_text_file(const char *path);
+/* The file at path made (or replaced) with the text. */
+void write_text_file(const char *path, const char *text);
+/* The same for the file dir/name. */
+void write_text_file_in(const char *dir, const char *name, const char *text);
 
 #endif
