@@ -17,6 +17,8 @@
 #include "cli_run.h"
 #include "reference_beam.h"
 #include "solve/simulation.h"
+#include "sprung_mass_run.h"
+#include "text_file.h"
 
 static const double L = 25.0, E = 2.87e9, I = 2.9, m = 2303.0, P = 56407.5, v = 27.78;
 static char dir[64];
@@ -39,17 +41,6 @@ static int remove_dir(void **state)
 static double omega_n(int n)
 {
     return ref_ss_beam_frequency_rad_s(n, L, E * I, m);
-}
-
-/* DIR/NAME with the text. */
-static void write_file(const char *name, const char *text)
-{
-    char path[160];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
 }
 
 /* sin(nπx/L), n = 1 … n_modes, at 201 points into DIR/NAME. */
@@ -172,29 +163,12 @@ static void test_sprung_mass_on_modal_deck(void **state)
     assert_int_equal(ref_sprung_mass_peaks_compute(&p, 20, 1e-5, &ref), 0);
     ttbi_case c;
     modal_beam_case(&c, shapes, 20, 1e-3);
-    c.train.n_vehicle_types = c.train.n_consist = 0;
-    case_vehicle_type mass = {.kind = VEHICLE_SPRUNG_MASS, .mass_kg = p.M_kg, .k_N_m = p.k_N_m};
-    tc_add_vehicles(&c, &mass, 1);
-    c.train.speed_m_s = p.v_m_s;
-    c.train.gravity_m_s2 = p.g_m_s2;
-    c.solver.t_end_s = L / p.v_m_s;
-    ttbi_sim *sim;
-    ttbi_error err;
-    assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
-    assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
-    coupled_system *s = sim_system(sim);
-    double peak_w = 0.0, peak_acc = 0.0;
-    for (long k = 1; k <= s->n_steps; k++) {
-        assert_int_equal(sim_newmark_step(sim, (double)k * c.solver.dt_s, &err), TTBI_OK);
-        peak_w = fmax(peak_w, fabs(system_girder_value(s, sim_displacement(sim), L / 2)));
-        peak_acc = fmax(peak_acc, fabs(sim_acceleration(sim)[s->vehicle_dof0[0]]));
-    }
-    ttbi_sim_free(sim);
+    sprung_mass_run_peaks run = sprung_mass_run(&c, &p);
     print_message("sprung mass on 20 sine modes: peak deflection %.6e m (reference %.6e), peak "
-                  "acceleration %.5f m/s^2 (reference %.5f)\n", peak_w, ref.w_mid_peak_m,
-                  peak_acc, ref.z_acc_peak_m_s2);
-    assert_close(peak_w, ref.w_mid_peak_m, 1e-3, 0);
-    assert_close(peak_acc, ref.z_acc_peak_m_s2, 3e-3, 0);
+                  "acceleration %.5f m/s^2 (reference %.5f)\n", run.w_mid_m, ref.w_mid_peak_m,
+                  run.z_acc_m_s2, ref.z_acc_peak_m_s2);
+    assert_close(run.w_mid_m, ref.w_mid_peak_m, 1e-3, 0);
+    assert_close(run.z_acc_m_s2, ref.z_acc_peak_m_s2, 3e-3, 0);
 }
 
 /* The IDA cross-check (`ttbi crosscheck`) on the same M, C, K: a sprung mass on 10 damped sine
@@ -216,7 +190,7 @@ static void test_crosscheck_on_modal_deck(void **state)
              "  start_x_m: 0.0\nsolver: {dt_s: 1.0e-3, t_end_s: 0.9}\noutputs:\n  probes:\n"
              "    - {name: mid, kind: bridge, x_m: 12.5, quantity: displacement}\n"
              "    - {name: car, kind: car_body, wagon: 1, quantity: acceleration}\n");
-    write_file("crosscheck.yaml", text);
+    write_text_file_in(dir, "crosscheck.yaml", text);
     snprintf(args, sizeof args, "crosscheck '%s/crosscheck.yaml' -o '%s/cc'", dir, dir);
     int rc = cli_run(args, err, sizeof err);
     if (rc != 0) fail_msg("crosscheck exit %d: %s", rc, err);
@@ -324,10 +298,10 @@ static const bad_modal bad_cases[] = {
 static void load_bad(const bad_modal *b, char *message, size_t size, ttbi_status *status)
 {
     char text[2048], path[160];
-    write_file("shapes.csv", b->shapes);
+    write_text_file_in(dir, "shapes.csv", b->shapes);
     snprintf(text, sizeof text, case_head, b->deck, "shapes.csv", b->f, b->zeta, b->mass,
              b->quantity);
-    write_file("case.yaml", text);
+    write_text_file_in(dir, "case.yaml", text);
     snprintf(path, sizeof path, "%s/case.yaml", dir);
     ttbi_case *c = NULL;
     ttbi_error err;

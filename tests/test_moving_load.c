@@ -1,6 +1,7 @@
 /*
- * test_moving_load.c — the coupled solver on the classical single-span benchmarks: a constant force crossing a simply supported beam against Frýba's closed-form
- * modal series, and the Yang & Yau (1997) sprung mass against an independent modal solution.
+ * test_moving_load.c — the coupled solver on the classical single-span benchmarks: a constant
+ * force crossing a simply supported beam against Frýba's closed-form modal series, and the Yang &
+ * Yau (1997) sprung mass (run by sprung_mass_run.c) against an independent modal solution.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -9,6 +10,7 @@
 #include "case_builders.h"
 #include "reference_beam.h"
 #include "solve/simulation.h"
+#include "sprung_mass_run.h"
 
 static const double L = 25.0, E = 2.87e9, I = 2.9, m = 2303.0;
 
@@ -64,28 +66,14 @@ static void test_sprung_mass_yang_yau(void **state)
 
     ttbi_case c;
     beam_case(&c, p.v_m_s);
-    case_vehicle_type mass = {.kind = VEHICLE_SPRUNG_MASS, .mass_kg = p.M_kg, .k_N_m = p.k_N_m};
-    tc_add_vehicles(&c, &mass, 1);
-    c.train.gravity_m_s2 = p.g_m_s2;
-    ttbi_sim *sim;
-    ttbi_error err;
-    assert_int_equal(ttbi_sim_create(&c, &sim, &err), TTBI_OK);
-    assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
-    coupled_system *s = sim_system(sim);
-    double peak_w = 0.0, peak_acc = 0.0;
-    for (long k = 1; k <= s->n_steps; k++) {
-        assert_int_equal(sim_newmark_step(sim, (double)k * c.solver.dt_s, &err), TTBI_OK);
-        peak_w = fmax(peak_w, fabs(system_girder_value(s, sim_displacement(sim), L / 2)));
-        peak_acc = fmax(peak_acc, fabs(sim_acceleration(sim)[s->vehicle_dof0[0]]));
-    }
+    sprung_mass_run_peaks run = sprung_mass_run(&c, &p);
     print_message("sprung mass: peak deflection %.6e m (reference %.6e), peak acceleration "
-                  "%.5f m/s^2 (reference %.5f)\n", peak_w, ref.w_mid_peak_m, peak_acc,
-                  ref.z_acc_peak_m_s2);
+                  "%.5f m/s^2 (reference %.5f)\n", run.w_mid_m, ref.w_mid_peak_m,
+                  run.z_acc_m_s2, ref.z_acc_peak_m_s2);
     /* measured: −0.017 % and +0.03 %; a 1 % heavier girder moves them by +0.2 % and −1.2 % */
-    assert_close(peak_w, ref.w_mid_peak_m, 1e-3, 0);
-    assert_close(peak_acc, ref.z_acc_peak_m_s2, 3e-3, 0);
+    assert_close(run.w_mid_m, ref.w_mid_peak_m, 1e-3, 0);
+    assert_close(run.z_acc_m_s2, ref.z_acc_peak_m_s2, 3e-3, 0);
     assert_close(ref.w_mid_peak_m, 2.41e-3, 0.01, 0);
-    ttbi_sim_free(sim);
 }
 
 int main(void)
