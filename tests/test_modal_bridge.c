@@ -13,11 +13,11 @@
 #include <unistd.h>
 
 #include "assert_close.h"
+#include "beam_run.h"
 #include "case_builders.h"
 #include "cli_run.h"
 #include "reference_beam.h"
 #include "solve/simulation.h"
-#include "sprung_mass_run.h"
 #include "text_file.h"
 
 static const double L = 25.0, E = 2.87e9, I = 2.9, m = 2303.0, P = 56407.5, v = 27.78;
@@ -85,28 +85,6 @@ static void modal_beam_case(ttbi_case *c, const char *shapes, int n_modes, doubl
     c->solver.t_end_s = L / v;
 }
 
-typedef struct {
-    double disp_m, acc_m_s2;
-} peaks;
-
-/* Peak |w| and |ẅ| at mid-span over the crossing. */
-static peaks run_beam(const ttbi_case *c)
-{
-    ttbi_sim *sim;
-    ttbi_error err;
-    assert_int_equal(ttbi_sim_create(c, &sim, &err), TTBI_OK);
-    assert_int_equal(sim_static_equilibrium(sim, &err), TTBI_OK);
-    coupled_system *s = sim_system(sim);
-    peaks p = {0, 0};
-    for (long k = 1; k <= s->n_steps; k++) {
-        assert_int_equal(sim_newmark_step(sim, (double)k * c->solver.dt_s, &err), TTBI_OK);
-        p.disp_m = fmax(p.disp_m, fabs(system_girder_value(s, sim_displacement(sim), L / 2)));
-        p.acc_m_s2 = fmax(p.acc_m_s2, fabs(system_girder_value(s, sim_acceleration(sim), L / 2)));
-    }
-    ttbi_sim_free(sim);
-    return p;
-}
-
 /* The peak mid-span acceleration of Frýba's n-mode series over the crossing: its second
  * central difference (h = 1e-5 s) sampled every 1e-5 s. */
 static double series_peak_acc(int n_modes)
@@ -131,22 +109,22 @@ static void test_sine_modes_fryba(void **state)
     double ref_disp = ref_moving_force_peak_deflection_m(L / 2, L / v, 1e-4, L, E * I, m, P, v, 50,
                                                          NULL);
     static const int counts[] = {1, 2, 5, 10, 20};
-    peaks at[5];
+    beam_run_peaks at[5];
     print_message("modes  peak w (m)     vs series(50)  peak a (m/s^2)  series a (same modes)\n");
     for (int k = 0; k < 5; k++) {
         ttbi_case c;
         modal_beam_case(&c, shapes, counts[k], dt_s);
-        at[k] = run_beam(&c);
+        at[k] = beam_run(&c, L / 2);
         double acc_ref = series_peak_acc(counts[k]);
-        print_message("%5d  %.6e  %+8.4f %%     %.5f         %.5f\n", counts[k], at[k].disp_m,
-                      100 * (at[k].disp_m / ref_disp - 1), at[k].acc_m_s2, acc_ref);
+        print_message("%5d  %.6e  %+8.4f %%     %.5f         %.5f\n", counts[k], at[k].w_m,
+                      100 * (at[k].w_m / ref_disp - 1), at[k].w_acc_m_s2, acc_ref);
         /* The modal system integrates the modes of the series: up to 10 modes (479 Hz, ω dt =
          * 0.15) Newmark's period error is too small to shift the peak; beyond, the phases of the
          * kHz modes drift over the crossing and the peak of their sum with them. */
         if (counts[k] <= 10)
-            assert_close(at[k].acc_m_s2, acc_ref, 5e-3, 0);
+            assert_close(at[k].w_acc_m_s2, acc_ref, 5e-3, 0);
     }
-    assert_close(at[3].disp_m, ref_disp, 1e-3, 0); /* 10 modes: Frýba within 0.1 % */
+    assert_close(at[3].w_m, ref_disp, 1e-3, 0); /* 10 modes: Frýba within 0.1 % */
     assert_close(ref_disp, 2.3969e-3, 1e-3, 0);     /* the series itself (test_moving_load.c) */
 }
 
@@ -163,12 +141,12 @@ static void test_sprung_mass_on_modal_deck(void **state)
     assert_int_equal(ref_sprung_mass_peaks_compute(&p, 20, 1e-5, &ref), 0);
     ttbi_case c;
     modal_beam_case(&c, shapes, 20, 1e-3);
-    sprung_mass_run_peaks run = sprung_mass_run(&c, &p);
+    beam_run_peaks run = sprung_mass_run(&c, &p);
     print_message("sprung mass on 20 sine modes: peak deflection %.6e m (reference %.6e), peak "
-                  "acceleration %.5f m/s^2 (reference %.5f)\n", run.w_mid_m, ref.w_mid_peak_m,
-                  run.z_acc_m_s2, ref.z_acc_peak_m_s2);
-    assert_close(run.w_mid_m, ref.w_mid_peak_m, 1e-3, 0);
-    assert_close(run.z_acc_m_s2, ref.z_acc_peak_m_s2, 3e-3, 0);
+                  "acceleration %.5f m/s^2 (reference %.5f)\n", run.w_m, ref.w_mid_peak_m,
+                  run.vehicle_acc_m_s2, ref.z_acc_peak_m_s2);
+    assert_close(run.w_m, ref.w_mid_peak_m, 1e-3, 0);
+    assert_close(run.vehicle_acc_m_s2, ref.z_acc_peak_m_s2, 3e-3, 0);
 }
 
 /* The IDA cross-check (`ttbi crosscheck`) on the same M, C, K: a sprung mass on 10 damped sine

@@ -1,16 +1,16 @@
 /*
  * test_moving_load.c — the coupled solver on the classical single-span benchmarks: a constant
  * force crossing a simply supported beam against Frýba's closed-form modal series, and the Yang &
- * Yau (1997) sprung mass (run by sprung_mass_run.c) against an independent modal solution.
+ * Yau (1997) sprung mass (run by beam_run.c) against an independent modal solution.
  */
 #include <math.h>
 #include <stdlib.h>
 
 #include "assert_close.h"
+#include "beam_run.h"
 #include "case_builders.h"
 #include "reference_beam.h"
 #include "solve/simulation.h"
-#include "sprung_mass_run.h"
 
 static const double L = 25.0, E = 2.87e9, I = 2.9, m = 2303.0;
 
@@ -66,13 +66,13 @@ static void test_sprung_mass_yang_yau(void **state)
 
     ttbi_case c;
     beam_case(&c, p.v_m_s);
-    sprung_mass_run_peaks run = sprung_mass_run(&c, &p);
+    beam_run_peaks run = sprung_mass_run(&c, &p);
     print_message("sprung mass: peak deflection %.6e m (reference %.6e), peak acceleration "
-                  "%.5f m/s^2 (reference %.5f)\n", run.w_mid_m, ref.w_mid_peak_m,
-                  run.z_acc_m_s2, ref.z_acc_peak_m_s2);
+                  "%.5f m/s^2 (reference %.5f)\n", run.w_m, ref.w_mid_peak_m,
+                  run.vehicle_acc_m_s2, ref.z_acc_peak_m_s2);
     /* measured: −0.017 % and +0.03 %; a 1 % heavier girder moves them by +0.2 % and −1.2 % */
-    assert_close(run.w_mid_m, ref.w_mid_peak_m, 1e-3, 0);
-    assert_close(run.z_acc_m_s2, ref.z_acc_peak_m_s2, 3e-3, 0);
+    assert_close(run.w_m, ref.w_mid_peak_m, 1e-3, 0);
+    assert_close(run.vehicle_acc_m_s2, ref.z_acc_peak_m_s2, 3e-3, 0);
     assert_close(ref.w_mid_peak_m, 2.41e-3, 0.01, 0);
 }
 
