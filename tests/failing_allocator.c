@@ -11,6 +11,8 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "assert_close.h"
+
 void *__libc_malloc(size_t size);
 void *__libc_calloc(size_t n, size_t size);
 void *__libc_realloc(void *p, size_t size);
@@ -89,7 +91,7 @@ static int in_object_of(const void *address, const void *of)
            mine.dli_fbase == theirs.dli_fbase;
 }
 
-int failing_allocator_only_lost_in(const void *address)
+static int only_lost_in(const void *address)
 {
     if (!in_object_of(fail_caller, address)) return 0;
     for (size_t i = 0; i < TABLE_SIZE; i++)
@@ -97,7 +99,7 @@ int failing_allocator_only_lost_in(const void *address)
     return 1;
 }
 
-void failing_allocator_release(void)
+static void release(void)
 {
     /* Round the table until it is empty: forgetting a block may shift a later one back into a
      * slot already passed.  (Not through free: the compiler may assume free leaves n_live.) */
@@ -107,6 +109,15 @@ void failing_allocator_release(void)
             forget(p);
             __libc_free(p);
         }
+}
+
+int failing_allocator_library_lost(const void *address, long round, long n_rounds)
+{
+    if (n_live == 0) return 0;
+    if (!only_lost_in(address))
+        fail_msg("allocation %ld of %ld: %ld blocks leaked", round, n_rounds, n_live);
+    release();
+    return 1;
 }
 
 /* Is this the allocation to fail?  It fails as the C library's would, with ENOMEM. */

@@ -18,11 +18,10 @@ void failing_allocator_disarm(void);
 long failing_allocator_calls(void);
 /* The blocks handed out while armed and not yet freed. */
 long failing_allocator_live(void);
-/* Did the failed allocation and every live block come from the shared object (library or
- * program) that holds `address` (a function of that library)?  A library's own loss after its
- * own failure. */
-int failing_allocator_only_lost_in(const void *address);
-/* Free every live block, so that the next round starts from nothing. */
-void failing_allocator_release(void);
+/* After round `round` of n_rounds (the allocation failed): 0 if no block is left; 1 if the
+ * failed allocation and every block left came from the shared object that holds `address` (a
+ * function of a library: the library's own loss after its own failure), those blocks then freed
+ * so that the next round starts from nothing; otherwise a cmocka failure (a leak). */
+int failing_allocator_library_lost(const void *address, long round, long n_rounds);
 
 #endif

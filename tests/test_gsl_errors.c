@@ -93,13 +93,8 @@ static void test_every_allocation_failing(void **state)
         if (st != TTBI_ERR_NOMEM)
             fail_msg("allocation %ld of %ld: status %d: %s", fail_at, n_total, st, err.message);
         assert_true(strlen(err.message) > 0);
-        if (failing_allocator_live() == 0) continue;
-        /* GSL's own loss: the failure and every block left are GSL's. */
-        if (!failing_allocator_only_lost_in((const void *)gsl_spline_init))
-            fail_msg("allocation %ld of %ld: %ld blocks left", fail_at, n_total,
-                     failing_allocator_live());
-        n_gsl_losses++;
-        failing_allocator_release();
+        n_gsl_losses += failing_allocator_library_lost((const void *)gsl_spline_init, fail_at,
+                                                       n_total);
     }
     printf("modal_bridge_create: %ld allocations, each failing in turn a status; %ld with blocks "
            "lost inside GSL\n", n_total, n_gsl_losses);

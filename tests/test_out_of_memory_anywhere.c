@@ -75,14 +75,9 @@ static void fail_each_allocation(loader load)
                      ttbi_status_name(st), err.message);
         if (st != TTBI_OK && err.message[0] == '\0')
             fail_msg("allocation %ld of %ld: no message", k, n_total);
-        if (failing_allocator_live() == 0) continue;
-        /* libyaml's own loss (the top of the file): the failure and every block left are
-         * libyaml's; released, so that the next round starts from nothing. */
-        if (!failing_allocator_only_lost_in((const void *)yaml_parser_load))
-            fail_msg("allocation %ld of %ld: %ld blocks leaked", k, n_total,
-                     failing_allocator_live());
-        n_libyaml_losses++;
-        failing_allocator_release();
+        /* libyaml's own loss (the top of the file) */
+        n_libyaml_losses += failing_allocator_library_lost((const void *)yaml_parser_load, k,
+                                                           n_total);
     }
     print_message("%ld allocation failures tried: %ld survived by a fallback with the same case, "
                   "%ld with blocks lost inside libyaml\n", n_total, n_fallbacks, n_libyaml_losses);
