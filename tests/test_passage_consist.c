@@ -20,6 +20,7 @@
 #include "assert_close.h"
 #include "cli_run.h"
 #include "scratch_dir.h"
+#include "text_file.h"
 #include "ttbi.h"
 
 static const double TRUTH = 0.9;
@@ -65,15 +66,6 @@ static void scratch_path(char *path, size_t size, const char *name)
     snprintf(path, size, "%s/%s", scratch_dir(), name);
 }
 
-static void write_text(const char *name, const char *text)
-{
-    char path[512];
-    scratch_path(path, sizeof path, name);
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
 
 typedef struct {
     size_t n, capacity;
@@ -93,8 +85,8 @@ static int keep(void *user, double t_s, const double *values, size_t n_values)
 static int setup(void **state)
 {
     if (scratch_dir_create(state) != 0) return -1;
-    write_text("base.yaml", base_case);
-    write_text("consist.yaml", consist_case);
+    write_text_file_in(scratch_dir(), "base.yaml", base_case);
+    write_text_file_in(scratch_dir(), "consist.yaml", consist_case);
     char path[512], set[64];
     scratch_path(path, sizeof path, "consist.yaml");
     snprintf(set, sizeof set, "bridge.stiffness_factor=%g", TRUTH);
@@ -239,34 +231,20 @@ static void bad_consists_are_refused(void **state)
     ttbi_campaign_free(c);
 }
 
-/* The value of column name of a CSV line (header split in names). */
-static double csv_value(const char *header, const char *line, const char *name)
-{
-    char h[4096], l[4096];
-    snprintf(h, sizeof h, "%.4095s", header);
-    snprintf(l, sizeof l, "%.4095s", line);
-    char *hs, *ls, *hn = strtok_r(h, ",\n", &hs), *ln = strtok_r(l, ",\n", &ls);
-    while (hn != NULL && ln != NULL && strcmp(hn, name) != 0) {
-        hn = strtok_r(NULL, ",\n", &hs);
-        ln = strtok_r(NULL, ",\n", &ls);
-    }
-    if (hn == NULL || ln == NULL) fail_msg("no column %s", name);
-    return strtod(ln, NULL);
-}
 
 static void write_campaign(void)
 {
     char text[1024];
     snprintf(text, sizeof text, "case: base.yaml\nfit: [{key: bridge.stiffness_factor, lo: 0.5, "
              "hi: 2}]\nreference_passages: 10\npassages: index.csv\n");
-    write_text("campaign.yaml", text);
+    write_text_file_in(scratch_dir(), "campaign.yaml", text);
 }
 
 static void the_index_gives_a_consist(void **state)
 {
     (void)state;
     char args[2048], err[8192];
-    write_text("index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
+    write_text_file_in(scratch_dir(), "index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
                             "a,0,10,loco*2+c80*3,,record.csv\n"
                             "b,1,10,loco*2+c99*3,,record.csv\n");
     write_campaign();
@@ -282,7 +260,7 @@ static void the_index_gives_a_consist(void **state)
     char *header = csv, *a = strchr(csv, '\n') + 1, *b = strchr(a, '\n') + 1;
     assert_int_equal(strncmp(a, "a,", 2), 0);
     assert_non_null(strstr(a, ",ok,"));
-    double fitted = csv_value(header, a, "bridge.stiffness_factor");
+    double fitted = csv_column_value(header, a, "bridge.stiffness_factor");
     assert_close(fitted, calibrated_consist_case(), 1e-9, 0.0); /* %.10g */
     assert_close(fitted, TRUTH, 1e-4, 0.0);
     assert_int_equal(strncmp(b, "b,", 2), 0);
@@ -294,7 +272,7 @@ static void a_malformed_consist_in_the_index_is_located(void **state)
     (void)state;
     char args[2048], err[8192], where[700];
     /* the field begins at column 8; its 12th character is wrong */
-    write_text("index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
+    write_text_file_in(scratch_dir(), "index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
                             "a,0,10,loco*2+c80*x,,record.csv\n");
     write_campaign();
     snprintf(args, sizeof args, "passages %s/campaign.yaml -o %s/out_bad", scratch_dir(),
@@ -309,7 +287,7 @@ static void a_malformed_consist_in_the_index_is_located(void **state)
     scratch_path(dir, sizeof dir, "out_bad");
     assert_int_equal(access(dir, F_OK), -1); /* nothing ran */
     /* a type of other characters */
-    write_text("index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
+    write_text_file_in(scratch_dir(), "index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
                             "a,0,10,lo.co*2,,record.csv\n");
     assert_int_equal(cli_run(args, err, sizeof err), 2);
     snprintf(where, sizeof where, "%s/index.csv:2:10: ", scratch_dir());

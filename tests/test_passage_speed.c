@@ -47,15 +47,6 @@ static void scratch_path(char *path, size_t size, const char *name)
     snprintf(path, size, "%s/%s", scratch_dir(), name);
 }
 
-static void write_text(const char *name, const char *text)
-{
-    char path[512];
-    scratch_path(path, sizeof path, name);
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
 
 /* The profile as a table, in t or in x. */
 static void write_profile(const char *name, int by_position)
@@ -65,7 +56,7 @@ static void write_profile(const char *name, int by_position)
     for (int k = 0; k < N_KNOTS; k++)
         n += (size_t)snprintf(text + n, sizeof text - n, "%.17g,%.17g\n",
                               by_position ? knot_x_m[k] : knot_t_s[k], knot_v_m_s[k]);
-    write_text(name, text);
+    write_text_file_in(scratch_dir(), name, text);
 }
 
 /* The monitoring beam with its speed given by the table `file` (in the scratch directory). */
@@ -78,7 +69,7 @@ static void write_profile_case(const char *name, const char *file)
     char text[8192];
     snprintf(text, sizeof text, "%.*s  speed_profile_file: %s\n%s", (int)(speed - base), base,
              file, speed + strlen("  speed_km_h: 75\n"));
-    write_text(name, text);
+    write_text_file_in(scratch_dir(), name, text);
     free(base);
 }
 
@@ -226,35 +217,21 @@ static void profile_as_arrays_fits_as_the_case_with_the_file(void **state)
     ttbi_campaign_free(c);
 }
 
-/* The value of column name of a CSV line (header split in names). */
-static double csv_value(const char *header, const char *line, const char *name)
-{
-    char h[4096], l[4096];
-    snprintf(h, sizeof h, "%s", header);
-    snprintf(l, sizeof l, "%s", line);
-    char *hs, *ls, *hn = strtok_r(h, ",\n", &hs), *ln = strtok_r(l, ",\n", &ls);
-    while (hn != NULL && ln != NULL && strcmp(hn, name) != 0) {
-        hn = strtok_r(NULL, ",\n", &hs);
-        ln = strtok_r(NULL, ",\n", &ls);
-    }
-    if (hn == NULL || ln == NULL) fail_msg("no column %s", name);
-    return strtod(ln, NULL);
-}
 
 static void the_index_gives_a_profile_file(void **state)
 {
     (void)state;
     char cwd[512], text[2048], args[2048], err[8192];
     assert_non_null(getcwd(cwd, sizeof cwd));
-    write_text("bad_profile.csv", "time,speed\n0,20\n1,20\n");
-    write_text("index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
+    write_text_file_in(scratch_dir(), "bad_profile.csv", "time,speed\n0,20\n1,20\n");
+    write_text_file_in(scratch_dir(), "index.csv", "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
                             "a,0,10,,profile_t.csv,record.csv\n"
                             "b,1,10,,missing_profile.csv,record.csv\n"
                             "c,2,10,,bad_profile.csv,record.csv\n");
     snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
              "bridge.stiffness_factor, lo: 0.5, hi: 2}]\nreference_passages: 10\npassages: "
              "index.csv\n", cwd);
-    write_text("campaign.yaml", text);
+    write_text_file_in(scratch_dir(), "campaign.yaml", text);
     snprintf(args, sizeof args, "passages %s/campaign.yaml -o %s/out", scratch_dir(),
              scratch_dir());
     assert_int_equal(cli_run(args, err, sizeof err), 1);
@@ -270,8 +247,8 @@ static void the_index_gives_a_profile_file(void **state)
     char *c = strchr(b, '\n') + 1;
     assert_int_equal(strncmp(a, "a,", 2), 0);
     assert_non_null(strstr(a, ",ok,"));
-    assert_close(csv_value(header, a, "speed_km_h"), 3.6 * knot_v_m_s[0], 1e-12, 0.0);
-    double fitted = csv_value(header, a, "bridge.stiffness_factor");
+    assert_close(csv_column_value(header, a, "speed_km_h"), 3.6 * knot_v_m_s[0], 1e-12, 0.0);
+    double fitted = csv_column_value(header, a, "bridge.stiffness_factor");
     assert_close(fitted, calibrated_with_file("profile_t.yaml"), 1e-9, 0.0); /* %.10g */
     assert_close(fitted, TRUTH, 1e-4, 0.0);
     assert_int_equal(strncmp(b, "b,", 2), 0);

@@ -21,6 +21,7 @@
 #include "cli_run.h"
 #include "fit/campaign_state.h"
 #include "scratch_dir.h"
+#include "text_file.h"
 #include "ttbi.h"
 
 enum { N_PASSAGES = 60, N_REFERENCE = 25, LOSS_FROM = 45, N_AXLES = 4, N_COLUMNS = 2,
@@ -549,20 +550,6 @@ static int run_command(const char *args)
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-/* The value of column name of a CSV line (header split in names). */
-static double csv_value(const char *header, const char *line, const char *name)
-{
-    char h[4096], l[4096];
-    snprintf(h, sizeof h, "%s", header);
-    snprintf(l, sizeof l, "%s", line);
-    char *hs, *ls, *hn = strtok_r(h, ",\n", &hs), *ln = strtok_r(l, ",\n", &ls);
-    while (hn != NULL && ln != NULL && strcmp(hn, name) != 0) {
-        hn = strtok_r(NULL, ",\n", &hs);
-        ln = strtok_r(NULL, ",\n", &ls);
-    }
-    if (hn == NULL || ln == NULL) fail_msg("no column %s", name);
-    return strtod(ln, NULL);
-}
 
 static void the_shipped_campaign_by_the_command(void **state)
 {
@@ -579,13 +566,13 @@ static void the_shipped_campaign_by_the_command(void **state)
     int n = 0;
     while (fgets(line, sizeof line, f) && fgets(truth, sizeof truth, t)) {
         n++;
-        assert_close(csv_value(header, line, "bridge.stiffness_factor"),
+        assert_close(csv_column_value(header, line, "bridge.stiffness_factor"),
                      strtod(strchr(truth, ',') + 1, NULL), 0.01, 0.0);
-        assert_close(csv_value(header, line, "first_alarm"), n < LOSS_FROM ? 0 : LOSS_FROM, 0, 0);
+        assert_close(csv_column_value(header, line, "first_alarm"), n < LOSS_FROM ? 0 : LOSS_FROM, 0, 0);
         /* the record's one column: its peaks and their ratio, measured / predicted */
-        double measured = csv_value(header, line, "measured_peak_mid_disp_m");
-        assert_close(csv_value(header, line, "peak_ratio_mid_disp_m"),
-                     measured / csv_value(header, line, "predicted_peak_mid_disp_m"), 1e-9, 0.0);
+        double measured = csv_column_value(header, line, "measured_peak_mid_disp_m");
+        assert_close(csv_column_value(header, line, "peak_ratio_mid_disp_m"),
+                     measured / csv_column_value(header, line, "predicted_peak_mid_disp_m"), 1e-9, 0.0);
     }
     assert_int_equal(n, N_PASSAGES);
     fclose(f);
@@ -610,13 +597,6 @@ static void the_shipped_campaign_by_the_command(void **state)
     assert_int_equal(run_command(args), 2);
 }
 
-static void write_text(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
 
 /* The same campaign on three MPI ranks, and resumed: a campaign file of the shipped case whose
  * index first has 30 passages (the reference period and 5 more) run without --mpi, then all
@@ -669,17 +649,17 @@ static void mpi_ranks_and_a_resumed_campaign(void **state)
     char saved = index[cut];
     index[cut] = '\0';
     snprintf(path, sizeof path, "%s/resumed.csv", scratch_dir());
-    write_text(path, index);
+    write_text_file(path, index);
     snprintf(path, sizeof path, "%s/resumed.yaml", scratch_dir());
     snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
              "bridge.stiffness_factor, lo: 0.5, hi: 2.0}]\nreference_passages: 25\n"
              "temperature_law: choose\npassages: resumed.csv\n", cwd);
-    write_text(path, text);
+    write_text_file(path, text);
     snprintf(args, sizeof args, "%s -o %s/resumed", path, scratch_dir());
     assert_int_equal(run_command(args), 0);
     index[cut] = saved;
     snprintf(path, sizeof path, "%s/resumed.csv", scratch_dir());
-    write_text(path, index);
+    write_text_file(path, index);
     snprintf(args, sizeof args, "passages %s/resumed.yaml -o %s/resumed --mpi", scratch_dir(),
              scratch_dir());
     rc = cli_run_mpi(3, args, out, sizeof out);
@@ -700,18 +680,18 @@ static void bad_campaigns_and_a_failing_passage(void **state)
     snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
              "bridge.stiffness_factor}]\nreference_passages: 9\npassages: %s/cases/monitoring/"
              "passages.csv\n", cwd, cwd);
-    write_text(path, text);
+    write_text_file(path, text);
     snprintf(args, sizeof args, "%s -o %s/short", path, scratch_dir());
     assert_int_equal(run_command(args), 2);
     snprintf(path, sizeof path, "%s/short", scratch_dir());
     assert_int_equal(access(path, F_OK), -1);
     /* a malformed index row: exit 2 */
     snprintf(path, sizeof path, "%s/bad_index.csv", scratch_dir());
-    write_text(path, "id,time,temperature_C,axles_file,speed_km_h,record_file\n1,0,warm,,,r.csv\n");
+    write_text_file(path, "id,time,temperature_C,axles_file,speed_km_h,record_file\n1,0,warm,,,r.csv\n");
     snprintf(path, sizeof path, "%s/bad.yaml", scratch_dir());
     snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
              "bridge.stiffness_factor}]\nreference_passages: 10\npassages: bad_index.csv\n", cwd);
-    write_text(path, text);
+    write_text_file(path, text);
     snprintf(args, sizeof args, "%s -o %s/bad", path, scratch_dir());
     assert_int_equal(run_command(args), 2);
     /* a passage whose record is missing: reported, the others go on, exit 1 */
@@ -722,15 +702,15 @@ static void bad_campaigns_and_a_failing_passage(void **state)
              "c,2,9.52,%s/cases/monitoring/axles/002.csv,86.17,%s/cases/monitoring/records/002.csv\n"
              "d,3,5,,,other_columns.csv\n",
              cwd, cwd, cwd, cwd);
-    write_text(path, text);
+    write_text_file(path, text);
     /* a record of other columns than the first's: that passage fails (one set of peak columns) */
     snprintf(path, sizeof path, "%s/other_columns.csv", scratch_dir());
-    write_text(path, "t_s,quarter_disp_m\n0,0\n0.01,1e-4\n0.02,2e-4\n");
+    write_text_file(path, "t_s,quarter_disp_m\n0,0\n0.01,1e-4\n0.02,2e-4\n");
     snprintf(path, sizeof path, "%s/some.yaml", scratch_dir());
     snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
              "bridge.stiffness_factor, lo: 0.5, hi: 2}]\nreference_passages: 10\npassages: "
              "some.csv\n", cwd);
-    write_text(path, text);
+    write_text_file(path, text);
     snprintf(args, sizeof args, "%s -o %s/some", path, scratch_dir());
     assert_int_equal(run_command(args), 1);
     snprintf(path, sizeof path, "%s/some/passages.csv", scratch_dir());

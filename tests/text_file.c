@@ -1,11 +1,12 @@
 /*
- * text_file.c — a whole file read into memory, and a text written to a file, for the tests
- * (text_file.h).
+ * text_file.c — a whole file read into memory, a text written to a file, and a named column of
+ * a CSV line, for the tests (text_file.h).
  */
 #include "text_file.h"
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "assert_close.h"
 
@@ -37,4 +38,18 @@ void write_text_file_in(const char *dir, const char *name, const char *text)
     int n = snprintf(path, sizeof path, "%s/%s", dir, name);
     assert_true(n > 0 && (size_t)n < sizeof path);
     write_text_file(path, text);
+}
+
+double csv_column_value(const char *header, const char *line, const char *name)
+{
+    char h[4096], l[4096];
+    snprintf(h, sizeof h, "%.4095s", header);
+    snprintf(l, sizeof l, "%.4095s", line);
+    char *hs, *ls, *hn = strtok_r(h, ",\n", &hs), *ln = strtok_r(l, ",\n", &ls);
+    while (hn != NULL && ln != NULL && strcmp(hn, name) != 0) {
+        hn = strtok_r(NULL, ",\n", &hs);
+        ln = strtok_r(NULL, ",\n", &ls);
+    }
+    if (hn == NULL || ln == NULL) fail_msg("no column %s", name);
+    return strtod(ln, NULL);
 }
