@@ -19,12 +19,12 @@
 
 #include "assert_close.h"
 #include "cli_run.h"
+#include "model_record.h"
 #include "scratch_dir.h"
 #include "text_file.h"
 #include "ttbi.h"
 
 static const double TRUTH = 0.9;
-static const char *const columns[] = {"mid_disp_m"};
 static const ttbi_fit_key stiffness_key = {.key = "bridge.stiffness_factor", .lo = 0.5,
                                            .hi = 2.0};
 #define CASE_HEAD                                                                              \
@@ -52,8 +52,7 @@ static const char base_case[] = CASE_HEAD "  consist: [{type: loco, count: 1}]\n
 static const char consist_case[] =
     CASE_HEAD "  consist: [{type: loco, count: 2}, {type: c80, count: 3}]\n" CASE_TAIL;
 
-static double *record_t_s, *record_values;
-static ttbi_record record;
+static model_record made; /* the record */
 
 static void check(ttbi_status st, const ttbi_error *err)
 {
@@ -67,19 +66,6 @@ static void scratch_path(char *path, size_t size, const char *name)
 }
 
 
-typedef struct {
-    size_t n, capacity;
-} collector;
-
-static int keep(void *user, double t_s, const double *values, size_t n_values)
-{
-    collector *c = user;
-    if (c->n == c->capacity || n_values < 1) return 1;
-    record_t_s[c->n] = t_s;
-    record_values[c->n++] = values[0];
-    return 0;
-}
-
 /* The record: a run of the case with the consist in its YAML at the true stiffness, also as a
  * CSV. */
 static int setup(void **state)
@@ -87,41 +73,15 @@ static int setup(void **state)
     if (scratch_dir_create(state) != 0) return -1;
     write_text_file_in(scratch_dir(), "base.yaml", base_case);
     write_text_file_in(scratch_dir(), "consist.yaml", consist_case);
-    char path[512], set[64];
+    char path[512], csv[512];
     scratch_path(path, sizeof path, "consist.yaml");
-    snprintf(set, sizeof set, "bridge.stiffness_factor=%g", TRUTH);
-    const char *sets[] = {set};
-    ttbi_error err;
-    ttbi_case *c = NULL;
-    ttbi_sim *sim = NULL;
-    ttbi_stats st = {.size = sizeof st};
-    if (ttbi_case_load(path, sets, 1, &c, &err) != TTBI_OK ||
-        ttbi_sim_create(c, &sim, &err) != TTBI_OK || ttbi_sim_stats(sim, &st, &err) != TTBI_OK)
-        return fprintf(stderr, "%s\n", err.message), -1;
-    collector col = {.capacity = (size_t)st.n_steps_planned + 2};
-    record_t_s = malloc(col.capacity * sizeof *record_t_s);
-    record_values = malloc(col.capacity * sizeof *record_values);
-    if (record_t_s == NULL || record_values == NULL ||
-        ttbi_sim_set_observer(sim, keep, &col, &err) != TTBI_OK ||
-        ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err) != TTBI_OK)
-        return fprintf(stderr, "%s\n", err.message), -1;
-    ttbi_sim_free(sim);
-    ttbi_case_free(c);
-    record = (ttbi_record){.name = "consist", .n_columns = 1, .n_samples = col.n,
-                           .columns = columns, .t_s = record_t_s, .values = record_values};
-    scratch_path(path, sizeof path, "record.csv");
-    FILE *f = fopen(path, "w");
-    if (f == NULL) return -1;
-    fprintf(f, "t_s,mid_disp_m\n");
-    for (size_t j = 0; j < col.n; j++) fprintf(f, "%.17g,%.17g\n", record_t_s[j], record_values[j]);
-    fclose(f);
-    return 0;
+    scratch_path(csv, sizeof csv, "record.csv");
+    return model_record_make(path, TRUTH, "consist", "mid_disp_m", csv, &made);
 }
 
 static int teardown(void **state)
 {
-    free(record_t_s);
-    free(record_values);
+    model_record_free(&made);
     return scratch_dir_remove(state);
 }
 
@@ -149,7 +109,7 @@ static double calibrated_consist_case(void)
     char path[512];
     scratch_path(path, sizeof path, "consist.yaml");
     ttbi_calibration_spec spec = {.size = sizeof spec, .case_path = path,
-                                  .keys = &stiffness_key, .n_keys = 1, .record = &record,
+                                  .keys = &stiffness_key, .n_keys = 1, .record = &made.record,
                                   .jobs = 1};
     ttbi_calibration_result r = {.size = sizeof r};
     ttbi_error err;
@@ -164,7 +124,7 @@ static void consist_as_text_fits_as_the_case_with_it(void **state)
     (void)state;
     ttbi_error err;
     ttbi_campaign *c = new_base_campaign();
-    ttbi_passage p = {.size = sizeof p, .id = "p1", .temperature_C = 10.0, .record = &record,
+    ttbi_passage p = {.size = sizeof p, .id = "p1", .temperature_C = 10.0, .record = &made.record,
                       .consist = "loco*2+c80*3"};
     ttbi_passage_result r = {.size = sizeof r};
     check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
@@ -176,7 +136,7 @@ static void consist_as_text_fits_as_the_case_with_it(void **state)
     ttbi_campaign_free(c);
     /* the base case's train (one locomotive) is not that train */
     c = new_base_campaign();
-    p = (ttbi_passage){.size = sizeof p, .id = "p2", .temperature_C = 10.0, .record = &record};
+    p = (ttbi_passage){.size = sizeof p, .id = "p2", .temperature_C = 10.0, .record = &made.record};
     check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
     print_message("with the base case's train: %.6f\n", r.fitted[0].value);
     assert_true(fabs(r.fitted[0].value - TRUTH) > 1e-2);
@@ -198,7 +158,7 @@ static void bad_consists_are_refused(void **state)
     (void)state;
     ttbi_campaign *c = new_base_campaign();
     const double x_m[] = {0.0, 2.5}, load_N[] = {1.5e5, 1.5e5};
-    ttbi_passage p = {.size = sizeof p, .id = "p3", .temperature_C = 10.0, .record = &record,
+    ttbi_passage p = {.size = sizeof p, .id = "p3", .temperature_C = 10.0, .record = &made.record,
                       .n_axles = 2, .axle_x_m = x_m, .axle_load_N = load_N,
                       .consist = "loco*2+c80*3"};
     expect_refused(c, &p, "passage p3: both n_axles (2) and a consist are given");
@@ -224,7 +184,7 @@ static void bad_consists_are_refused(void **state)
     ttbi_campaign_free(c);
     /* a base case whose train is axles has no vehicle types */
     c = new_campaign("cases/monitoring/beam.yaml");
-    p = (ttbi_passage){.size = sizeof p, .id = "p4", .temperature_C = 10.0, .record = &record,
+    p = (ttbi_passage){.size = sizeof p, .id = "p4", .temperature_C = 10.0, .record = &made.record,
                        .consist = "loco*2"};
     expect_refused(c, &p, "passage p4: a consist needs the base case's train.vehicle_types");
     assert_int_equal(ttbi_campaign_passage_count(c), 0);

@@ -19,6 +19,7 @@
 
 #include "assert_close.h"
 #include "cli_run.h"
+#include "model_record.h"
 #include "scratch_dir.h"
 #include "text_file.h"
 #include "ttbi.h"
@@ -29,12 +30,10 @@ static const double TRUTH = 0.9;
 static const double knot_t_s[N_KNOTS] = {0.0, 1.0, 2.5};
 static const double knot_v_m_s[N_KNOTS] = {23.0, 21.0, 17.0};
 static double knot_x_m[N_KNOTS];
-static const char *const columns[] = {"mid_disp_m"};
 static const ttbi_fit_key stiffness_key = {.key = "bridge.stiffness_factor", .lo = 0.5,
                                            .hi = 2.0};
 
-static double *record_t_s, *record_values;
-static ttbi_record record;
+static model_record made; /* the record */
 
 static void check(ttbi_status st, const ttbi_error *err)
 {
@@ -73,19 +72,6 @@ static void write_profile_case(const char *name, const char *file)
     free(base);
 }
 
-typedef struct {
-    size_t n, capacity;
-} collector;
-
-static int keep(void *user, double t_s, const double *values, size_t n_values)
-{
-    collector *c = user;
-    if (c->n == c->capacity || n_values < 1) return 1;
-    record_t_s[c->n] = t_s;
-    record_values[c->n++] = values[0];
-    return 0;
-}
-
 /* The record: a run of the case with the profile file at the true stiffness, also as a CSV. */
 static int setup(void **state)
 {
@@ -97,41 +83,15 @@ static int setup(void **state)
     write_profile("profile_x.csv", 1);
     write_profile_case("profile_t.yaml", "profile_t.csv");
     write_profile_case("profile_x.yaml", "profile_x.csv");
-    char path[512], set[64];
+    char path[512], csv[512];
     scratch_path(path, sizeof path, "profile_t.yaml");
-    snprintf(set, sizeof set, "bridge.stiffness_factor=%g", TRUTH);
-    const char *sets[] = {set};
-    ttbi_error err;
-    ttbi_case *c = NULL;
-    ttbi_sim *sim = NULL;
-    ttbi_stats st = {.size = sizeof st};
-    if (ttbi_case_load(path, sets, 1, &c, &err) != TTBI_OK ||
-        ttbi_sim_create(c, &sim, &err) != TTBI_OK || ttbi_sim_stats(sim, &st, &err) != TTBI_OK)
-        return fprintf(stderr, "%s\n", err.message), -1;
-    collector col = {.capacity = (size_t)st.n_steps_planned + 2};
-    record_t_s = malloc(col.capacity * sizeof *record_t_s);
-    record_values = malloc(col.capacity * sizeof *record_values);
-    if (record_t_s == NULL || record_values == NULL ||
-        ttbi_sim_set_observer(sim, keep, &col, &err) != TTBI_OK ||
-        ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err) != TTBI_OK)
-        return fprintf(stderr, "%s\n", err.message), -1;
-    ttbi_sim_free(sim);
-    ttbi_case_free(c);
-    record = (ttbi_record){.name = "braking", .n_columns = 1, .n_samples = col.n,
-                           .columns = columns, .t_s = record_t_s, .values = record_values};
-    scratch_path(path, sizeof path, "record.csv");
-    FILE *f = fopen(path, "w");
-    if (f == NULL) return -1;
-    fprintf(f, "t_s,mid_disp_m\n");
-    for (size_t j = 0; j < col.n; j++) fprintf(f, "%.17g,%.17g\n", record_t_s[j], record_values[j]);
-    fclose(f);
-    return 0;
+    scratch_path(csv, sizeof csv, "record.csv");
+    return model_record_make(path, TRUTH, "braking", "mid_disp_m", csv, &made);
 }
 
 static int teardown(void **state)
 {
-    free(record_t_s);
-    free(record_values);
+    model_record_free(&made);
     return scratch_dir_remove(state);
 }
 
@@ -152,7 +112,7 @@ static double calibrated_with_file(const char *name)
     char path[512];
     scratch_path(path, sizeof path, name);
     ttbi_calibration_spec spec = {.size = sizeof spec, .case_path = path,
-                                  .keys = &stiffness_key, .n_keys = 1, .record = &record,
+                                  .keys = &stiffness_key, .n_keys = 1, .record = &made.record,
                                   .jobs = 1};
     ttbi_calibration_result r = {.size = sizeof r};
     ttbi_error err;
@@ -169,7 +129,7 @@ static void profile_as_arrays_fits_as_the_case_with_the_file(void **state)
     for (int by_position = 0; by_position < 2; by_position++) {
         ttbi_campaign *c = new_campaign();
         ttbi_passage p = {.size = sizeof p, .id = "p1", .temperature_C = 10.0,
-                          .record = &record, .n_speed_points = N_KNOTS,
+                          .record = &made.record, .n_speed_points = N_KNOTS,
                           .speed_t_s = by_position ? NULL : knot_t_s,
                           .speed_x_m = by_position ? knot_x_m : NULL,
                           .speed_v_m_s = knot_v_m_s};
@@ -186,7 +146,7 @@ static void profile_as_arrays_fits_as_the_case_with_the_file(void **state)
     }
     /* the same passage at its mean speed (20 m/s) is not that train */
     ttbi_campaign *c = new_campaign();
-    ttbi_passage p = {.size = sizeof p, .id = "p2", .temperature_C = 10.0, .record = &record,
+    ttbi_passage p = {.size = sizeof p, .id = "p2", .temperature_C = 10.0, .record = &made.record,
                       .speed_m_s = 20.0};
     ttbi_passage_result r = {.size = sizeof r};
     check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
@@ -194,7 +154,7 @@ static void profile_as_arrays_fits_as_the_case_with_the_file(void **state)
     assert_true(fabs(r.fitted[0].value - TRUTH) > 1e-2); /* measured: 3.8 % off */
     /* refused, the campaign unchanged: a profile beside a constant speed, both coordinates, no
      * speeds */
-    p = (ttbi_passage){.size = sizeof p, .id = "p3", .temperature_C = 10.0, .record = &record,
+    p = (ttbi_passage){.size = sizeof p, .id = "p3", .temperature_C = 10.0, .record = &made.record,
                        .speed_m_s = 20.0, .n_speed_points = N_KNOTS, .speed_t_s = knot_t_s,
                        .speed_v_m_s = knot_v_m_s};
     assert_int_equal(ttbi_campaign_add_passage(c, &p, &r, &err), TTBI_ERR_INPUT);
