@@ -6,6 +6,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "assert_close.h"
+
 typedef struct {
     model_record *r;
     size_t n, capacity;
@@ -69,4 +71,18 @@ void model_record_free(model_record *r)
     free(r->t_s);
     free(r->values);
     *r = (model_record){0};
+}
+
+double model_record_calibrated(const model_record *r, const char *case_path,
+                               const ttbi_fit_key *key)
+{
+    ttbi_calibration_spec spec = {.size = sizeof spec, .case_path = case_path, .keys = key,
+                                  .n_keys = 1, .record = &r->record, .jobs = 1};
+    ttbi_calibration_result result = {.size = sizeof result};
+    ttbi_error err;
+    if (ttbi_calibrate(&spec, &result, &err) != TTBI_OK)
+        fail_msg("ttbi_calibrate of %s: %s", case_path, err.message);
+    double value = result.fitted[0].value;
+    ttbi_calibration_result_free(&result);
+    return value;
 }

@@ -108,15 +108,7 @@ static double calibrated_consist_case(void)
 {
     char path[512];
     scratch_path(path, sizeof path, "consist.yaml");
-    ttbi_calibration_spec spec = {.size = sizeof spec, .case_path = path,
-                                  .keys = &stiffness_key, .n_keys = 1, .record = &made.record,
-                                  .jobs = 1};
-    ttbi_calibration_result r = {.size = sizeof r};
-    ttbi_error err;
-    check(ttbi_calibrate(&spec, &r, &err), &err);
-    double value = r.fitted[0].value;
-    ttbi_calibration_result_free(&r);
-    return value;
+    return model_record_calibrated(&made, path, &stiffness_key);
 }
 
 static void consist_as_text_fits_as_the_case_with_it(void **state)
