@@ -154,6 +154,16 @@ TTBI_API const char *ttbi_case_name(const ttbi_case *c);
 TTBI_API ttbi_status ttbi_case_dominant_vehicle(const ttbi_case *c, const char **type,
                                                 size_t *n_vehicles, double *length_m,
                                                 ttbi_error *err);
+/* The dominant spacing d of the case's train from its signature, for any train (given as its
+ * axles, or the wheels of its consist's vehicles): G(λ) = |Σ_k P_k exp(−2πi x_k / λ)| over the
+ * axles (x_k their places, P_k their static loads; ERRI D214, the method behind EN 1991-2
+ * Annex E), sampled every 1 mm over λ = 2..60 m; d is the largest λ at which G has a local
+ * maximum of at least half its largest value there (a train repeating every D peaks at D / i).
+ * d into *spacing_m (to within 0.5 mm), the number of axles into *n_axles when not NULL.
+ * Errors: TTBI_ERR_INPUT (NULL c or spacing_m, fewer than 2 axles, no such peak, the train's
+ * layout refused as by ttbi_sim_create), TTBI_ERR_NOMEM.  Thread-safe. */
+TTBI_API ttbi_status ttbi_case_axle_spacing(const ttbi_case *c, double *spacing_m,
+                                            size_t *n_axles, ttbi_error *err);
 
 /* ---- size estimate and limits ------------------------------------------------------------- */
 

@@ -167,6 +167,20 @@ static void null_case_dominant_vehicle(void)
     assert_close(d_m, 12.0, 0.0, 0.0);
 }
 
+static void null_case_axle_spacing(void)
+{
+    double d_m = 0.0;
+    size_t n = 0;
+    EXPECT_INPUT_ERROR(ttbi_case_axle_spacing(NULL, &d_m, NULL, &err),
+                       "ttbi_case_axle_spacing: c is NULL");
+    EXPECT_INPUT_ERROR(ttbi_case_axle_spacing(the_case, NULL, NULL, &err),
+                       "ttbi_case_axle_spacing: spacing_m is NULL");
+    assert_int_equal(ttbi_case_axle_spacing(the_case, &d_m, NULL, NULL), TTBI_OK);
+    assert_int_equal(ttbi_case_axle_spacing(the_case, &d_m, &n, NULL), TTBI_OK);
+    assert_int_equal(n, 12);            /* cases/small-system.yaml: three wagons of 4 wheels */
+    assert_close(d_m, 12.0, 0.0, 5e-4); /* their length, to the signature's grid step */
+}
+
 static void null_limits_default(void)
 {
     EXPECT_INPUT_ERROR(ttbi_limits_default(NULL, &err), "ttbi_limits_default: out is NULL");
@@ -793,6 +807,7 @@ static const struct {
     {"ttbi_campaign_restore", null_campaign_restore},
     {"ttbi_campaign_trend_of", null_campaign_trend_of},
     {"ttbi_campaign_free", null_campaign_free},
+    {"ttbi_case_axle_spacing", null_case_axle_spacing},
 };
 enum { N_CONTRACT = sizeof contract / sizeof *contract };
 

@@ -4,7 +4,9 @@
  * the largest mid-span displacement and acceleration within one speed step of the first
  * resonance v1 = f1 d, f1 = (pi / 2 L^2) sqrt(EI / m) computed here from the case's numbers;
  * resonance.csv marks v_i = f1 d / i (km/h and m/s axes); `ttbi plot` draws the chart and prints
- * the governing speeds; a study whose axis is not the speed has no resonance file.
+ * the governing speeds; a study whose axis is not the speed has no resonance file; a train
+ * given as its axles (20 coaches of D = 25 m) has d = D from its signature and v1 = f1 D with f1
+ * from ttbi_bridge_modes.
  */
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +17,8 @@
 #include "assert_close.h"
 #include "cli_run.h"
 #include "scratch_dir.h"
+#include "text_file.h"
+#include "ttbi.h"
 
 /* cases/short-span.yaml: a 20 m simply supported span, E = 35 GPa, I = 0.5625 m^4,
  * m = 2500 kg/m^3 x 6 m^2; one force every 18 m.  cases/short-span-speeds.yaml: 250..330 km/h
@@ -188,6 +192,59 @@ static void test_chart_and_governing_speeds(void **state)
     assert_true(fabs(v_km_h - f1_Hz() * d_m * 3.6) <= step_km_h);
 }
 
+/* cases/short-span.yaml with 20 coaches of D = 25 m as train.axles (bogie centres 17.5 m apart,
+ * axles 2.5 m apart in a bogie, 170 kN each): d = D from the signature
+ * (tests/test_train_signature.c checks it against the closed form). */
+static void test_an_axle_train_from_its_signature(void **state)
+{
+    (void)state;
+    const double D_m = 25.0, at_m[4] = {0.0, 2.5, 17.5, 20.0};
+    char *base = read_text_file("cases/short-span.yaml");
+    char *train_at = strstr(base, "\ntrain:\n"), *solver_at = strstr(base, "\nsolver:\n");
+    assert_non_null(train_at);
+    assert_non_null(solver_at);
+    char case_path[1024], study[1024], path[1024];
+    snprintf(case_path, sizeof case_path, "%s/coaches.yaml", scratch_dir());
+    FILE *f = fopen(case_path, "w");
+    assert_non_null(f);
+    fprintf(f, "%.*s\ntrain:\n  axles:\n", (int)(train_at - base), base);
+    for (int c = 0; c < 20; c++)
+        for (int j = 0; j < 4; j++)
+            fprintf(f, "    - {x_m: %g, load_N: 170.0e3}\n", c * D_m + at_m[j]);
+    fprintf(f, "  speed_km_h: 290\n  start_x_m: 0.0\n%s", solver_at);
+    fclose(f);
+    free(base);
+    snprintf(study, sizeof study, "%s/coaches-speeds.yaml", scratch_dir());
+    f = fopen(study, "w");
+    assert_non_null(f);
+    fprintf(f, "name: coaches-speeds\nbase: %s\naxes:\n"
+               "  - {key: train.speed_km_h, values: [300, 410]}\n", case_path);
+    fclose(f);
+    sweep(study, "coaches");
+    assert_non_null(strstr(out, "d = 25 m (the train's signature, 80 axles)"));
+    /* f1 of the case's bridge model */
+    ttbi_case *c = NULL;
+    ttbi_error err;
+    if (ttbi_case_load(case_path, NULL, 0, &c, &err) != TTBI_OK) fail_msg("%s", err.message);
+    double freq_Hz[8];
+    int vertical[8];
+    size_t n = 0;
+    assert_int_equal(ttbi_bridge_modes(c, 8, freq_Hz, vertical, &n, NULL, &err), TTBI_OK);
+    ttbi_case_free(c);
+    assert_true(n > 0 && vertical[0]);
+    assert_close(freq_Hz[0], f1_Hz(), 1e-3, 0.0); /* the 40-element beam against the span's */
+    table t;
+    snprintf(path, sizeof path, "%s/coaches/resonance.csv", scratch_dir());
+    read_table(path, &t);
+    /* v1 = f1 D = 404.9 km/h is within the axis, v2 = 202 below it: only v1 is written */
+    assert_int_equal(t.n_rows, 1);
+    assert_close(atof(t.cells[0][1]), freq_Hz[0] * D_m * 3.6, 1e-5, 0.0);
+    assert_int_equal(atoi(t.cells[0][column(&t, "in_axis")]), 1);
+    assert_close(atof(t.cells[0][column(&t, "spacing_m")]), D_m, 0.0, 5e-4);
+    assert_string_equal(t.cells[0][column(&t, "vehicle_type")], "axle signature");
+    assert_int_equal(atoi(t.cells[0][column(&t, "vehicles")]), 80);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -195,6 +252,7 @@ int main(void)
         cmocka_unit_test(test_every_resonance_speed_is_marked),
         cmocka_unit_test(test_not_a_speed_sweep),
         cmocka_unit_test(test_chart_and_governing_speeds),
+        cmocka_unit_test(test_an_axle_train_from_its_signature),
     };
     return cmocka_run_group_tests_name("resonance", tests, scratch_dir_create, scratch_dir_remove);
 }

@@ -5,10 +5,11 @@
  *
  *   `ttbi sweep` writes DIR/resonance.csv, the resonance speeds v_i = f1 d / i (i = 1, 2, …, down
  *   to the axis's lowest speed) of the train's dominant spacing d (the length of the vehicle type
- *   that makes up most of the train, ttbi_case_dominant_vehicle) over the bridge's first vertical
+ *   that makes up most of the train, ttbi_case_dominant_vehicle; for a train given as its axles,
+ *   the largest peak of its signature, ttbi_case_axle_spacing) over the bridge's first vertical
  *   mode f1 (ttbi_bridge_modes on the study's first point): columns i, the speed in the key's
  *   unit (speed_km_h or speed_m_s), in_axis (1 when v_i lies within the axis), f1_Hz, spacing_m,
- *   vehicle_type, vehicles.
+ *   vehicle_type, vehicles (for an axle train "axle signature" and the number of axles).
  *   `ttbi plot DIR` then draws fig_study_resonance.png (plots/study_resonance.gp): each probe's
  *   peak (absolute maximum; with seeds their mean, 5–95 % band and extremes, from
  *   sweep_stats.csv) against the speed, the v_i as labelled vertical lines, and the limit of a
@@ -87,11 +88,17 @@ int sweep_resonance_write(const ttbi_study *s, const char *dir)
         cli_print_error(&err);
         return EXIT_RUN_FAILED;
     }
-    /* a train or bridge without the numbers is a sweep without a chart, not a failed sweep */
+    /* a train or bridge without the numbers is a sweep without a chart, not a failed sweep;
+     * a train without vehicles (given as its axles) has d from its signature */
+    int from_signature = 0;
     if (ttbi_case_dominant_vehicle(c, &type, &n_vehicles, &d_m, &err) != TTBI_OK) {
-        printf("no resonance speeds: %s\n", err.message);
-        ttbi_case_free(c);
-        return EXIT_OK;
+        if (ttbi_case_axle_spacing(c, &d_m, &n_vehicles, &err) != TTBI_OK) {
+            printf("no resonance speeds: %s\n", err.message);
+            ttbi_case_free(c);
+            return EXIT_OK;
+        }
+        type = "axle signature";
+        from_signature = 1;
     }
     f1_Hz = first_vertical_Hz(c);
     if (f1_Hz <= 0.0 || d_m <= 0.0) {
@@ -109,8 +116,12 @@ int sweep_resonance_write(const ttbi_study *s, const char *dir)
     double v1 = f1_Hz * d_m / speed_keys[k].m_s_per_unit; /* in the key's unit */
     fprintf(out.file, "i,%s,in_axis,f1_Hz,spacing_m,vehicle_type,vehicles\n",
             speed_keys[k].column);
-    printf("resonance speeds v_i = f1 d / i, f1 = %.4g Hz (first vertical mode), d = %.4g m "
-           "(%s, %zu vehicles):", f1_Hz, d_m, type, n_vehicles);
+    if (from_signature)
+        printf("resonance speeds v_i = f1 d / i, f1 = %.4g Hz (first vertical mode), d = %.4g m "
+               "(the train's signature, %zu axles):", f1_Hz, d_m, n_vehicles);
+    else
+        printf("resonance speeds v_i = f1 d / i, f1 = %.4g Hz (first vertical mode), d = %.4g m "
+               "(%s, %zu vehicles):", f1_Hz, d_m, type, n_vehicles);
     for (int i = 1; i <= MAX_RESONANCES && (i == 1 || v1 / i >= v_min); i++) {
         int in_axis = v1 / i >= v_min && v1 / i <= v_max;
         fprintf(out.file, "%d,%.6g,%d,%.6g,%.6g,%s,%zu\n", i, v1 / i, in_axis, f1_Hz, d_m, type,
