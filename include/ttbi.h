@@ -157,9 +157,11 @@ TTBI_API ttbi_status ttbi_case_dominant_vehicle(const ttbi_case *c, const char *
 /* The dominant spacing d of the case's train from its signature, for any train (given as its
  * axles, or the wheels of its consist's vehicles): G(λ) = |Σ_k P_k exp(−2πi x_k / λ)| over the
  * axles (x_k their places, P_k their static loads; ERRI D214, the method behind EN 1991-2
- * Annex E), sampled every 1 mm over λ = 2..60 m; d is the largest λ at which G has a local
- * maximum of at least half its largest value there (a train repeating every D peaks at D / i).
- * d into *spacing_m (to within 0.5 mm), the number of axles into *n_axles when not NULL.
+ * Annex E), sampled every 1 mm over λ = 2..60 m.  Its peak at the largest λ of a local maximum
+ * of at least half its largest value there (a train repeating every D peaks at D / i) brackets
+ * d; d is the distance between two axles that repeats most within the bracket (D itself for a
+ * regular train), or the peak's λ when none repeats.  d into *spacing_m, the number of axles
+ * (wheels of the vehicles) into *n_axles when not NULL.
  * Errors: TTBI_ERR_INPUT (NULL c or spacing_m, fewer than 2 axles, no such peak, the train's
  * layout refused as by ttbi_sim_create), TTBI_ERR_NOMEM.  Thread-safe. */
 TTBI_API ttbi_status ttbi_case_axle_spacing(const ttbi_case *c, double *spacing_m,

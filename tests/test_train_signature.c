@@ -9,6 +9,7 @@
  * range.  For a 4-axle coach of bogie centres b and axle spacing a,
  *     |V(λ)| = 4 |cos(π a / λ) cos(π b / λ)|,
  * computed here to show that each coach below meets that condition.  The consist of
+ * an articulated train like HSLM-A's (shared bogies, power cars at the ends) has its coach length;
  * cases/short-span.yaml written as its axles gives the length ttbi_case_dominant_vehicle gives;
  * one axle, a signature without a peak and NULL arguments are input errors.
  */
@@ -99,6 +100,34 @@ static void test_regular_coaches(void **state)
     assert_close(coach_train_spacing_m(20, 18.0, 12.5, 2.5), 18.0, 0.0, 0.5 * step_m);
 }
 
+/* An articulated train like HSLM-A's (assumed numbers, not the standard's table): a power car
+ * and an end bogie at each end, between them 10 bogies of 2 axles 2.5 m apart shared by the
+ * coaches, D = 18 m apart.  The ends break the regularity; the coaches' D remains the period. */
+static void test_articulated_train(void **state)
+{
+    (void)state;
+    const double D_m = 18.0, a_m = 2.5;
+    double x_m[64];
+    int n = 0;
+    const double power_car[4] = {0.0, 3.0, 14.0, 17.0};
+    for (int j = 0; j < 4; j++) x_m[n++] = power_car[j];
+    double bogie_m = 24.0; /* the end coach's front bogie */
+    for (int k = 0; k <= 10; k++, bogie_m += D_m) {
+        x_m[n++] = bogie_m;
+        x_m[n++] = bogie_m + a_m;
+    }
+    double rear_m = bogie_m - D_m + a_m + 7.0; /* the rear power car, 7 m behind */
+    for (int j = 0; j < 4; j++) x_m[n++] = rear_m + power_car[j];
+    char *train = axle_train(x_m, n);
+    ttbi_case *c = short_span_with(train);
+    free(train);
+    double d_m = 0.0;
+    ttbi_error err;
+    if (ttbi_case_axle_spacing(c, &d_m, NULL, &err) != TTBI_OK) fail_msg("%s", err.message);
+    assert_close(d_m, D_m, 0.0, 0.5 * step_m);
+    ttbi_case_free(c);
+}
+
 /* cases/short-span.yaml's 12 forces of 390 kN, 18 m apart, as a consist and as axles. */
 static void test_consist_and_its_axles_agree(void **state)
 {
@@ -165,6 +194,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_regular_coaches),
+        cmocka_unit_test(test_articulated_train),
         cmocka_unit_test(test_consist_and_its_axles_agree),
         cmocka_unit_test(test_input_errors),
     };
