@@ -8,7 +8,7 @@
  *     G(λ) = | Σ_k P_k exp(−2πi x_k / λ) |,
  *
  * x_k the place of axle k in the train and P_k its static load.  A train that repeats every D
- * makes the terms of each period add up in phase at λ = D / i, so G peaks there; d is the
+ * makes the terms of each period add up in phase at λ = D / i, so G peaks there; d lies at the
  * largest λ of [SIGNATURE_MIN_M, SIGNATURE_MAX_M], sampled every SIGNATURE_STEP_M, at which G has
  * a local maximum of at least SIGNATURE_PEAK_SHARE of the largest G over the range (the
  * harmonics d / i peak too: the largest of them is the fundamental).
