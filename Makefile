@@ -59,15 +59,19 @@ TEST_BIN := $(filter-out $(BUILD)/tests/test_out_of_memory_anywhere $(BUILD)/tes
   $(TEST_BIN))
 endif
 # The support objects linked into every test program; the failing allocator (it replaces malloc
-# for the whole process) only into the two programs that use it, and neither under ASan.
+# for the whole process) only into the two programs that use it, and neither under ASan; the
+# made record (it calls ttbi_calibrate, which test_gsl_errors shows is not linked) only into the
+# campaign tests that fit it.
 FAILING_ALLOCATOR := tests/failing_allocator.c
 FAILING_ALLOCATOR_OBJ := $(BUILD)/obj/tests/failing_allocator.o
-TEST_SUPPORT := $(filter-out $(TEST_SRC) $(FAILING_ALLOCATOR),$(wildcard tests/*.c))
+MODEL_RECORD := tests/model_record.c
+MODEL_RECORD_OBJ := $(BUILD)/obj/tests/model_record.o
+TEST_SUPPORT := $(filter-out $(TEST_SRC) $(FAILING_ALLOCATOR) $(MODEL_RECORD),$(wildcard tests/*.c))
 TEST_SUPPORT_OBJ := $(TEST_SUPPORT:tests/%.c=$(BUILD)/obj/tests/%.o)
 
 .PHONY: all deps test baseline test-prefix check-layers bench paper plots clean install uninstall FORCE asan valgrind \
   fuzz
-.SECONDARY: $(TEST_SUPPORT_OBJ) $(FAILING_ALLOCATOR_OBJ)
+.SECONDARY: $(TEST_SUPPORT_OBJ) $(FAILING_ALLOCATOR_OBJ) $(MODEL_RECORD_OBJ)
 
 all: $(BUILD)/ttbi $(BUILD)/libttbi.a $(BUILD)/libttbi.so $(BUILD)/$(SONAME)
 
@@ -162,6 +166,10 @@ $(BUILD)/tests/test_alloc_failure: TEST_LDFLAGS = -Wl,--wrap=malloc,--wrap=callo
 $(BUILD)/tests/test_out_of_memory_anywhere $(BUILD)/tests/test_gsl_errors: $(FAILING_ALLOCATOR_OBJ)
 $(BUILD)/tests/test_out_of_memory_anywhere $(BUILD)/tests/test_gsl_errors: \
   TEST_EXTRA_OBJ = $(FAILING_ALLOCATOR_OBJ)
+# A noiseless record made by a run and fitted back (tests/model_record.c).
+$(BUILD)/tests/test_passage_speed $(BUILD)/tests/test_passage_consist: $(MODEL_RECORD_OBJ)
+$(BUILD)/tests/test_passage_speed $(BUILD)/tests/test_passage_consist: \
+  TEST_EXTRA_OBJ = $(MODEL_RECORD_OBJ)
 
 # The fuzz targets, built with this compiler and renamed, replay their seeds and regression
 # inputs inside make test (tests/test_fuzz_regressions.c).
@@ -345,4 +353,5 @@ fuzz:
 	  $(MAKE) --no-print-directory fuzz-run-$$t || status=1; done; exit $$status
 
 -include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(FAILING_ALLOCATOR_OBJ:.o=.d) \
+  $(MODEL_RECORD_OBJ:.o=.d) \
   $(TEST_BIN:=.d)

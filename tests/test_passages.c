@@ -668,6 +668,39 @@ static void mpi_ranks_and_a_resumed_campaign(void **state)
     assert_same_files("cli", "resumed", "passages.csv", 1);
     assert_same_files("cli", "resumed", "trend.yaml", 2);
     assert_same_files("cli", "resumed", "campaign.state", 1);
+
+    /* passage 040's record missing: in turn, three fits at once and three ranks, that passage
+     * fails alone (exit 1) and the files are the same three times */
+    static char failing[1 << 17];
+    char *row = strstr(index, "\n040,"), *end = strchr(row + 1, '\n'), *last = end;
+    while (last[-1] != ',') last--;
+    snprintf(failing, sizeof failing, "%.*smissing.csv%s", (int)(last - index), index, end);
+    snprintf(path, sizeof path, "%s/failing.csv", scratch_dir());
+    write_text_file(path, failing);
+    snprintf(path, sizeof path, "%s/failing.yaml", scratch_dir());
+    snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
+             "bridge.stiffness_factor, lo: 0.5, hi: 2.0}]\nreference_passages: 25\n"
+             "passages: failing.csv\n", cwd);
+    write_text_file(path, text);
+    const char *const ways[] = {"failing-j1", "failing-j3 -j 3"};
+    for (int w = 0; w < 2; w++) {
+        snprintf(args, sizeof args, "%s -o %s/%s", path, scratch_dir(), ways[w]);
+        assert_int_equal(run_command(args), 1);
+    }
+    snprintf(args, sizeof args, "passages %s -o %s/failing-mpi --mpi", path, scratch_dir());
+    assert_int_equal(cli_run_mpi(3, args, out, sizeof out), 1);
+    assert_non_null(strstr(out, "passage 040 failed"));
+    static char rows[1 << 16];
+    snprintf(path, sizeof path, "%s/failing-j1/passages.csv", scratch_dir());
+    assert_int_equal(cli_read_file(path, rows, sizeof rows), 0);
+    assert_non_null(strstr(rows, "\n040,156,"));
+    assert_non_null(strstr(strstr(rows, "\n040,"), ",failed,"));
+    const char *const others[] = {"failing-j3", "failing-mpi"};
+    for (int w = 0; w < 2; w++) {
+        assert_same_files("failing-j1", others[w], "passages.csv", 1);
+        assert_same_files("failing-j1", others[w], "campaign.state", 1);
+        assert_same_files("failing-j1", others[w], "trend.yaml", 1);
+    }
 }
 
 static void bad_campaigns_and_a_failing_passage(void **state)
