@@ -28,3 +28,8 @@ const char *scratch_dir(void)
 {
     return path;
 }
+
+void scratch_path(char *out, size_t size, const char *name)
+{
+    snprintf(out, size, "%s/%s", scratch_dir(), name);
+}

@@ -6,8 +6,12 @@
 #ifndef TTBI_SCRATCH_DIR_H
 #define TTBI_SCRATCH_DIR_H
 
+#include <stddef.h>
+
 int scratch_dir_create(void **state);
 int scratch_dir_remove(void **state);
 const char *scratch_dir(void);
+/* scratch_dir()/name into out (size bytes). */
+void scratch_path(char *out, size_t size, const char *name);
 
 #endif

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "assert_close.h"
+#include "assert_ok.h"
 #include "base/api_struct.h"
 #include "scratch_dir.h"
 #include "ttbi.h"
@@ -25,12 +26,6 @@ static ttbi_case *the_case;
 static ttbi_sim *the_sim;
 static ttbi_study *the_study;
 static double probe0_max = -INFINITY, probe0_min = INFINITY; /* probe 0 seen by the observer */
-
-static void check(ttbi_status st, const ttbi_error *err)
-{
-    if (st != TTBI_OK) fail_msg("%s: %s:%ld:%ld: %s", ttbi_status_name(st), err->file, err->line,
-                                err->column, err->message);
-}
 
 static int observe(void *user, double t_s, const double *values, size_t n_values)
 {
@@ -197,7 +192,7 @@ static void null_case_check_limits(void)
 {
     ttbi_limits lim = {.size = sizeof lim};
     ttbi_error e0;
-    check(ttbi_limits_default(&lim, &e0), &e0);
+    assert_ok(ttbi_limits_default(&lim, &e0), &e0);
     EXPECT_INPUT_ERROR(ttbi_case_check_limits(NULL, &lim, NULL, &err),
                        "ttbi_case_check_limits: c is NULL");
     EXPECT_INPUT_ERROR(ttbi_case_check_limits(the_case, NULL, NULL, &err),
@@ -520,7 +515,7 @@ static ttbi_campaign *new_campaign(void)
 {
     ttbi_campaign *c = NULL;
     ttbi_error err;
-    check(ttbi_campaign_create(&campaign_spec, &c, &err), &err);
+    assert_ok(ttbi_campaign_create(&campaign_spec, &c, &err), &err);
     return c;
 }
 
@@ -602,7 +597,7 @@ static void null_campaign_alarm(void)
     EXPECT_INPUT_ERROR(ttbi_campaign_alarm(c, NULL, NULL, &err),
                        "ttbi_campaign_alarm: first_alarm is NULL");
     ttbi_error e;
-    check(ttbi_campaign_alarm(c, &first, NULL, &e), &e);
+    assert_ok(ttbi_campaign_alarm(c, &first, NULL, &e), &e);
     assert_int_equal(first, 0);
     ttbi_campaign_free(c);
 }
@@ -698,7 +693,7 @@ static void null_sn_cycles_to_failure(void)
     ttbi_sn_curve c;
     double N;
     ttbi_error e;
-    check(ttbi_sn_curve_en1993(71.0, 1.0, 1.0, &c, &e), &e);
+    assert_ok(ttbi_sn_curve_en1993(71.0, 1.0, 1.0, &c, &e), &e);
     EXPECT_INPUT_ERROR(ttbi_sn_cycles_to_failure(NULL, 1e6, &N, &err),
                        "ttbi_sn_cycles_to_failure: c is NULL");
     EXPECT_INPUT_ERROR(ttbi_sn_cycles_to_failure(&c, 1e6, NULL, &err),
@@ -710,7 +705,7 @@ static void null_miner_damage(void)
     ttbi_sn_curve c;
     double D;
     ttbi_error e;
-    check(ttbi_sn_curve_en1993(71.0, 1.0, 1.0, &c, &e), &e);
+    assert_ok(ttbi_sn_curve_en1993(71.0, 1.0, 1.0, &c, &e), &e);
     EXPECT_INPUT_ERROR(ttbi_miner_damage(NULL, NULL, 0, &D, &err),
                        "ttbi_miner_damage: c is NULL");
     EXPECT_INPUT_ERROR(ttbi_miner_damage(&c, NULL, 1, &D, &err),
@@ -891,7 +886,7 @@ static void test_index_beyond_the_count(void **state)
     ttbi_check_result cr = {.size = sizeof cr};
     size_t n_checks = ttbi_sim_check_count(the_sim);
     assert_true(n_checks > 0); /* a complete run */
-    check(ttbi_sim_check_result(the_sim, n_checks - 1, &cr, &err), &err);
+    assert_ok(ttbi_sim_check_result(the_sim, n_checks - 1, &cr, &err), &err);
     expect_index_error(ttbi_sim_check_result(the_sim, n_checks, &cr, &err), &err,
                        "ttbi_sim_check_result", n_checks, n_checks);
     ttbi_span_result sr = {.size = sizeof sr};
@@ -1012,7 +1007,7 @@ static void test_a_0_3_0_host_struct_is_filled_exactly(void **state)
     memset(&buf, 0xA5, sizeof buf);
     buf.r.size = sizeof buf.r;
     ttbi_error err;
-    check(ttbi_sim_probe_result(the_sim, 0, (ttbi_probe_result *)(void *)&buf.r, &err), &err);
+    assert_ok(ttbi_sim_probe_result(the_sim, 0, (ttbi_probe_result *)(void *)&buf.r, &err), &err);
     for (size_t b = 0; b < sizeof buf.canary; b++) assert_int_equal(buf.canary[b], 0xA5);
     assert_int_equal(buf.r.size, sizeof buf.r);
     assert_string_equal(buf.r.name, ttbi_sim_probe_name(the_sim, 0));
@@ -1029,7 +1024,7 @@ static void test_a_0_3_0_host_struct_is_filled_exactly(void **state)
     } sbuf;
     memset(&sbuf, 0xA5, sizeof sbuf);
     sbuf.st.size = sizeof sbuf.st;
-    check(ttbi_sim_stats(the_sim, &sbuf.st, &err), &err);
+    assert_ok(ttbi_sim_stats(the_sim, &sbuf.st, &err), &err);
     for (size_t b = 0; b < sizeof sbuf.canary; b++) assert_int_equal(sbuf.canary[b], 0xA5);
     assert_int_equal(sbuf.st.n_steps_done, 300);
     assert_int_equal(sbuf.st.n_steps_planned, 300);
@@ -1083,7 +1078,7 @@ static void test_a_later_library_and_an_older_host(void **state)
     memset(&buf, 0xA5, sizeof buf);
     buf.host.size = sizeof buf.host;
     ttbi_error err;
-    check(api_struct_check(&buf.host, min, sizeof(struct_0_4_0), "f", "out", "struct_0_4_0",
+    assert_ok(api_struct_check(&buf.host, min, sizeof(struct_0_4_0), "f", "out", "struct_0_4_0",
                            &err), &err);
     struct_0_4_0 library = {.size = sizeof library, .a_m = 1.5, .b_s = -2.25, .added_Hz = 30};
     api_struct_copy_out(&buf.host, &library, buf.host.size);
@@ -1123,7 +1118,7 @@ static void test_limits_are_read_as_given(void **state)
     /* the estimate is filled also when a limit refuses the run: 300 steps of the 0.3 s */
     assert_close(e.n_steps, 300, 0, 0.5);
     ttbi_estimate e2 = {.size = sizeof e2};
-    check(ttbi_case_estimate(the_case, &e2, &err), &err);
+    assert_ok(ttbi_case_estimate(the_case, &e2, &err), &err);
     assert_memory_equal(&e, &e2, sizeof e);
 }
 

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "assert_close.h"
+#include "assert_ok.h"
 #include "run_dir.h"
 #include "scratch_dir.h"
 #include "ttbi.h"
@@ -59,17 +60,11 @@ static void assert_series_equal(const series *a, const series *b)
     assert_memory_equal(a->values, b->values, a->n_rows * a->n_values * sizeof *a->values);
 }
 
-static void check(ttbi_status st, const ttbi_error *err)
-{
-    if (st != TTBI_OK) fail_msg("%s: %s:%ld:%ld: %s", ttbi_status_name(st), err->file, err->line,
-                                err->column, err->message);
-}
-
 static ttbi_case *load(const char *const *overrides, size_t n)
 {
     ttbi_case *c;
     ttbi_error err;
-    check(ttbi_case_load(case_path, overrides, n, &c, &err), &err);
+    assert_ok(ttbi_case_load(case_path, overrides, n, &c, &err), &err);
     return c;
 }
 
@@ -77,7 +72,7 @@ static ttbi_sim *create(const ttbi_case *c, series *s)
 {
     ttbi_sim *sim;
     ttbi_error err;
-    check(ttbi_sim_create(c, &sim, &err), &err);
+    assert_ok(ttbi_sim_create(c, &sim, &err), &err);
     assert_int_equal(ttbi_sim_set_observer(sim, observe, s, NULL), TTBI_OK);
     return sim;
 }
@@ -87,7 +82,7 @@ static void run_observed(const ttbi_case *c, series *s)
 {
     ttbi_sim *sim = create(c, s);
     ttbi_error err;
-    check(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
+    assert_ok(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
     ttbi_sim_free(sim);
 }
 
@@ -136,7 +131,7 @@ static void test_case_from_memory_runs_as_from_file(void **state)
     ttbi_error err;
     /* not NUL-terminated: one byte more than the text is never read */
     text[size] = 'X';
-    check(ttbi_case_load_buffer(text, size, "memory.yaml", sets, 1, &from_memory, &err), &err);
+    assert_ok(ttbi_case_load_buffer(text, size, "memory.yaml", sets, 1, &from_memory, &err), &err);
     assert_string_equal(ttbi_case_name(from_memory), "small-system");
     series a = {0}, b = {0};
     run_observed(from_file, &a);
@@ -178,7 +173,7 @@ static void test_observer_sees_the_history_rows(void **state)
     series s = {0};
     ttbi_sim *sim = create(c, &s);
     ttbi_error err;
-    check(ttbi_sim_run(sim, dir, NULL, 0, NULL, NULL, &err), &err);
+    assert_ok(ttbi_sim_run(sim, dir, NULL, 0, NULL, NULL, &err), &err);
     size_t size, n_probes = ttbi_sim_probe_count(sim);
     assert_int_equal(s.n_values, n_probes);
     char path[256];
@@ -240,11 +235,11 @@ static void test_advance_in_slices_equals_one_run(void **state)
     series whole = {0}, sliced = {0};
     ttbi_sim *a = create(c, &whole), *b = create(c, &sliced);
     ttbi_error err;
-    check(ttbi_sim_run(a, NULL, NULL, 0, NULL, NULL, &err), &err);
+    assert_ok(ttbi_sim_run(a, NULL, NULL, 0, NULL, NULL, &err), &err);
     const double t_end_s = ttbi_sim_end_time_s(b);
     assert_close(t_end_s, ttbi_sim_end_time_s(a), 0, 0);
     for (int i = 1; i <= 100; i++) {
-        check(ttbi_sim_advance(b, t_end_s * i / 100.0, &err), &err);
+        assert_ok(ttbi_sim_advance(b, t_end_s * i / 100.0, &err), &err);
         assert_true(ttbi_sim_time_s(b) <= t_end_s * i / 100.0 + 1e-3);
         assert_true(ttbi_sim_time_s(b) > t_end_s * i / 100.0 - 1e-3 - 1e-12);
     }
@@ -253,8 +248,8 @@ static void test_advance_in_slices_equals_one_run(void **state)
     assert_series_equal(&whole, &sliced);
     assert_results_equal(a, b);
     /* beyond the end, or back in time: nothing more */
-    check(ttbi_sim_advance(b, 2 * t_end_s, &err), &err);
-    check(ttbi_sim_advance(b, 1.0, &err), &err);
+    assert_ok(ttbi_sim_advance(b, 2 * t_end_s, &err), &err);
+    assert_ok(ttbi_sim_advance(b, 1.0, &err), &err);
     assert_int_equal(sliced.n_rows, whole.n_rows);
     series_free(&whole);
     series_free(&sliced);
@@ -273,19 +268,19 @@ static void test_second_run_and_mixed_calls_start_over(void **state)
     run_observed(c, &first);
     ttbi_sim *sim = create(c, &s);
     ttbi_error err;
-    check(ttbi_sim_advance(sim, 1.5, &err), &err);
+    assert_ok(ttbi_sim_advance(sim, 1.5, &err), &err);
     assert_close(ttbi_sim_time_s(sim), 1.5, 0, 1e-9);
     size_t rows_advanced = s.n_rows;
     assert_int_equal(rows_advanced, 1501);
     s.n_rows = 0;
-    check(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
+    assert_ok(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
     assert_series_equal(&first, &s);
     s.n_rows = 0;
-    check(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
+    assert_ok(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
     assert_series_equal(&first, &s);
     double t_after_run = ttbi_sim_time_s(sim);
     assert_true(t_after_run >= ttbi_sim_end_time_s(sim));
-    check(ttbi_sim_advance(sim, t_after_run, &err), &err);
+    assert_ok(ttbi_sim_advance(sim, t_after_run, &err), &err);
     assert_int_equal(s.n_rows, first.n_rows);
     series_free(&first);
     series_free(&s);
@@ -313,7 +308,7 @@ static void test_cancel_from_the_observer(void **state)
     assert_non_null(strstr(err.message, "cancelled by the observer at t = 0.195"));
     assert_string_equal(ttbi_sim_last_error(sim)->message, err.message);
     s.stop_at_row = 0;
-    check(ttbi_sim_advance(sim, ttbi_sim_end_time_s(sim), &err), &err);
+    assert_ok(ttbi_sim_advance(sim, ttbi_sim_end_time_s(sim), &err), &err);
     assert_string_equal(ttbi_sim_last_error(sim)->message, "");
     assert_series_equal(&whole, &s);
     /* cancelled in the static equilibrium's output step: no step at all */
@@ -407,7 +402,7 @@ static void test_two_threads_match_one_after_the_other(void **state)
     (void)state;
     ttbi_case *c;
     ttbi_error err;
-    check(ttbi_case_load("tests/data/case_psd.yaml", NULL, 0, &c, &err), &err);
+    assert_ok(ttbi_case_load("tests/data/case_psd.yaml", NULL, 0, &c, &err), &err);
     job alone = {.c = c}, again = {.c = c}, a = {.c = c}, b = {.c = c};
     run_job(&alone);
     run_job(&again);
@@ -467,7 +462,7 @@ static void test_the_library_prints_nothing(void **state)
     close(saved_err);
     close(out);
     close(err_fd);
-    check(st, &err);
+    assert_ok(st, &err);
     assert_int_equal(st_bad, TTBI_ERR_INPUT);
     assert_int_equal(st_neg, TTBI_ERR_INPUT);
     assert_int_equal(n_modes, 3);

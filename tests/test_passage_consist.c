@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "assert_close.h"
+#include "assert_ok.h"
 #include "cli_run.h"
 #include "model_record.h"
 #include "scratch_dir.h"
@@ -54,17 +55,6 @@ static const char consist_case[] =
 
 static model_record made; /* the record */
 
-static void check(ttbi_status st, const ttbi_error *err)
-{
-    if (st != TTBI_OK) fail_msg("%s: %s:%ld:%ld: %s", ttbi_status_name(st), err->file, err->line,
-                                err->column, err->message);
-}
-
-static void scratch_path(char *path, size_t size, const char *name)
-{
-    snprintf(path, size, "%s/%s", scratch_dir(), name);
-}
-
 
 /* The record: a run of the case with the consist in its YAML at the true stiffness, also as a
  * CSV. */
@@ -92,7 +82,7 @@ static ttbi_campaign *new_campaign(const char *case_path)
                                .jobs = 1};
     ttbi_campaign *c = NULL;
     ttbi_error err;
-    check(ttbi_campaign_create(&spec, &c, &err), &err);
+    assert_ok(ttbi_campaign_create(&spec, &c, &err), &err);
     return c;
 }
 
@@ -119,7 +109,7 @@ static void consist_as_text_fits_as_the_case_with_it(void **state)
     ttbi_passage p = {.size = sizeof p, .id = "p1", .temperature_C = 10.0, .record = &made.record,
                       .consist = "loco*2+c80*3"};
     ttbi_passage_result r = {.size = sizeof r};
-    check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
+    assert_ok(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
     double in_yaml = calibrated_consist_case();
     print_message("the campaign's consist text fits %.17g, the case with it in its YAML %.17g, "
                   "truth %g\n", r.fitted[0].value, in_yaml, TRUTH);
@@ -129,7 +119,7 @@ static void consist_as_text_fits_as_the_case_with_it(void **state)
     /* the base case's train (one locomotive) is not that train */
     c = new_base_campaign();
     p = (ttbi_passage){.size = sizeof p, .id = "p2", .temperature_C = 10.0, .record = &made.record};
-    check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
+    assert_ok(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
     print_message("with the base case's train: %.6f\n", r.fitted[0].value);
     assert_true(fabs(r.fitted[0].value - TRUTH) > 1e-2);
     ttbi_campaign_free(c);

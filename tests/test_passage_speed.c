@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "assert_close.h"
+#include "assert_ok.h"
 #include "cli_run.h"
 #include "model_record.h"
 #include "scratch_dir.h"
@@ -34,17 +35,6 @@ static const ttbi_fit_key stiffness_key = {.key = "bridge.stiffness_factor", .lo
                                            .hi = 2.0};
 
 static model_record made; /* the record */
-
-static void check(ttbi_status st, const ttbi_error *err)
-{
-    if (st != TTBI_OK) fail_msg("%s: %s:%ld:%ld: %s", ttbi_status_name(st), err->file, err->line,
-                                err->column, err->message);
-}
-
-static void scratch_path(char *path, size_t size, const char *name)
-{
-    snprintf(path, size, "%s/%s", scratch_dir(), name);
-}
 
 
 /* The profile as a table, in t or in x. */
@@ -102,7 +92,7 @@ static ttbi_campaign *new_campaign(void)
                                .jobs = 1};
     ttbi_campaign *c = NULL;
     ttbi_error err;
-    check(ttbi_campaign_create(&spec, &c, &err), &err);
+    assert_ok(ttbi_campaign_create(&spec, &c, &err), &err);
     return c;
 }
 
@@ -126,7 +116,7 @@ static void profile_as_arrays_fits_as_the_case_with_the_file(void **state)
                           .speed_x_m = by_position ? knot_x_m : NULL,
                           .speed_v_m_s = knot_v_m_s};
         ttbi_passage_result r = {.size = sizeof r};
-        check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
+        assert_ok(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
         double file = calibrated_with_file(by_position ? "profile_x.yaml" : "profile_t.yaml");
         print_message("profile in %s: the campaign's arrays fit %.17g, the case's file %.17g, "
                       "truth %g\n", by_position ? "x" : "t", r.fitted[0].value, file, TRUTH);
@@ -141,7 +131,7 @@ static void profile_as_arrays_fits_as_the_case_with_the_file(void **state)
     ttbi_passage p = {.size = sizeof p, .id = "p2", .temperature_C = 10.0, .record = &made.record,
                       .speed_m_s = 20.0};
     ttbi_passage_result r = {.size = sizeof r};
-    check(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
+    assert_ok(ttbi_campaign_add_passage(c, &p, &r, &err), &err);
     print_message("at the constant mean speed: %.6f\n", r.fitted[0].value);
     assert_true(fabs(r.fitted[0].value - TRUTH) > 1e-2); /* measured: 3.8 % off */
     /* refused, the campaign unchanged: a profile beside a constant speed, both coordinates, no

@@ -18,6 +18,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "assert_close.h"
+#include "assert_ok.h"
 #include "cli_run.h"
 #include "fit/campaign_state.h"
 #include "scratch_dir.h"
@@ -66,12 +67,6 @@ typedef struct {
 
 static passage_data passages[N_PASSAGES];
 
-static void check(ttbi_status st, const ttbi_error *err)
-{
-    if (st != TTBI_OK) fail_msg("%s: %s:%ld:%ld: %s", ttbi_status_name(st), err->file, err->line,
-                                err->column, err->message);
-}
-
 typedef struct {
     passage_data *p;
     size_t capacity;
@@ -106,17 +101,17 @@ static void make_record(passage_data *p, gsl_rng *rng)
     ttbi_error err;
     ttbi_case *c = NULL;
     ttbi_sim *sim = NULL;
-    check(ttbi_case_load_buffer(beam_yaml, sizeof beam_yaml - 1, "beam", ov, n, &c, &err), &err);
-    check(ttbi_sim_create(c, &sim, &err), &err);
+    assert_ok(ttbi_case_load_buffer(beam_yaml, sizeof beam_yaml - 1, "beam", ov, n, &c, &err), &err);
+    assert_ok(ttbi_sim_create(c, &sim, &err), &err);
     ttbi_stats st = {.size = sizeof st};
-    check(ttbi_sim_stats(sim, &st, &err), &err);
+    assert_ok(ttbi_sim_stats(sim, &st, &err), &err);
     collector col = {.p = p, .capacity = (size_t)st.n_steps_planned + 2};
     p->t_s = malloc(col.capacity * sizeof *p->t_s);
     p->values = malloc(col.capacity * N_COLUMNS * sizeof *p->values);
     assert_non_null(p->t_s);
     assert_non_null(p->values);
-    check(ttbi_sim_set_observer(sim, keep, &col, &err), &err);
-    check(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
+    assert_ok(ttbi_sim_set_observer(sim, keep, &col, &err), &err);
+    assert_ok(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
     double peak[N_COLUMNS] = {0};
     for (size_t j = 0; j < p->n_samples; j++)
         for (size_t k = 0; k < N_COLUMNS; k++)
@@ -183,7 +178,7 @@ static void add(ttbi_campaign *c, int i, ttbi_passage_result *r)
     ttbi_passage in = passage_of(i);
     *r = (ttbi_passage_result){.size = sizeof *r};
     ttbi_error err;
-    check(ttbi_campaign_add_passage(c, &in, r, &err), &err);
+    assert_ok(ttbi_campaign_add_passage(c, &in, r, &err), &err);
 }
 
 static ttbi_passage_result warm[N_PASSAGES];
@@ -194,7 +189,7 @@ static void campaign_follows_the_stiffness_and_alarms_on_the_loss(void **state)
     ttbi_error err;
     ttbi_campaign *c = NULL;
     ttbi_campaign_spec spec = spec_of(0);
-    check(ttbi_campaign_create(&spec, &c, &err), &err);
+    assert_ok(ttbi_campaign_create(&spec, &c, &err), &err);
     char path[512], early[512];
     snprintf(path, sizeof path, "%s/campaign.state", scratch_dir());
     snprintf(early, sizeof early, "%s/reference.state", scratch_dir());
@@ -210,12 +205,12 @@ static void campaign_follows_the_stiffness_and_alarms_on_the_loss(void **state)
         if (i > 0) runs_after_first += warm[i].runs;
         assert_int_equal(warm[i].charted, i + 1 > N_REFERENCE);
         if (i + 1 < LOSS_FROM) assert_int_equal(warm[i].first_alarm, 0);
-        if (i + 1 == SAVE_AFTER) check(ttbi_campaign_save(c, path, &err), &err);
-        if (i + 1 == SAVE_IN_REFERENCE) check(ttbi_campaign_save(c, early, &err), &err);
+        if (i + 1 == SAVE_AFTER) assert_ok(ttbi_campaign_save(c, path, &err), &err);
+        if (i + 1 == SAVE_IN_REFERENCE) assert_ok(ttbi_campaign_save(c, early, &err), &err);
     }
     size_t first = 0;
     int now = 0;
-    check(ttbi_campaign_alarm(c, &first, &now, &err), &err);
+    assert_ok(ttbi_campaign_alarm(c, &first, &now, &err), &err);
     print_message("warm start: %ld runs in all, %.2f per passage after the first; worst fitted "
                   "stiffness %.3f %% from its truth; first alarm at passage %zu (w %.3f, limit "
                   "%.3f, z %.1f)\n", runs, (double)runs_after_first / (N_PASSAGES - 1),
@@ -227,7 +222,7 @@ static void campaign_follows_the_stiffness_and_alarms_on_the_loss(void **state)
     assert_int_equal(ttbi_campaign_passage_count(c), N_PASSAGES);
     /* the reference period's law is the truth's: 1.02 − 0.002 T − 0.006 min(T, 0) */
     ttbi_campaign_trend t = {.size = sizeof t};
-    check(ttbi_campaign_trend_of(c, 0, &t, &err), &err);
+    assert_ok(ttbi_campaign_trend_of(c, 0, &t, &err), &err);
     const double truth[3] = {1.02, -0.002, -0.006};
     print_message("law %s: a %.5f ± %.5f, b %.6f ± %.6f, c %.6f ± %.6f; sigma_ref %.5f; "
                   "limit %.3f\n", t.law, t.coefficient[0], t.standard_error[0],
@@ -241,19 +236,19 @@ static void campaign_follows_the_stiffness_and_alarms_on_the_loss(void **state)
 
     /* restart: the state after passage 30, restored into a new handle, continues bit for bit */
     ttbi_campaign *r = NULL;
-    check(ttbi_campaign_restore(path, &spec, &r, &err), &err);
+    assert_ok(ttbi_campaign_restore(path, &spec, &r, &err), &err);
     assert_int_equal(ttbi_campaign_passage_count(r), SAVE_AFTER);
     for (int i = SAVE_AFTER; i < N_PASSAGES; i++) {
         ttbi_passage_result again;
         add(r, i, &again);
         assert_memory_equal(&again, &warm[i], sizeof again);
     }
-    check(ttbi_campaign_alarm(r, &first, &now, &err), &err);
+    assert_ok(ttbi_campaign_alarm(r, &first, &now, &err), &err);
     assert_int_equal(first, warm[N_PASSAGES - 1].first_alarm);
     ttbi_campaign_free(r);
 
     /* a state saved inside the reference period: the law fitted at its end is the same */
-    check(ttbi_campaign_restore(early, &spec, &r, &err), &err);
+    assert_ok(ttbi_campaign_restore(early, &spec, &r, &err), &err);
     for (int i = SAVE_IN_REFERENCE; i < SAVE_AFTER; i++) {
         ttbi_passage_result again;
         add(r, i, &again);
@@ -285,11 +280,11 @@ static void without_compensation_the_loss_is_missed(void **state)
     }
     campaign_state s;
     ttbi_error err;
-    check(campaign_state_start(&s, T, y, N_REFERENCE, TEMPERATURE_LAW_CONSTANT,
+    assert_ok(campaign_state_start(&s, T, y, N_REFERENCE, TEMPERATURE_LAW_CONSTANT,
                                ALARM_CHART_LAMBDA, ALARM_CHART_ARL0_PASSAGES, &err), &err);
     passage_trend t = {0};
     for (int i = N_REFERENCE; i < N_PASSAGES; i++)
-        check(campaign_state_add(&s, T[i], y[i], &t, &err), &err);
+        assert_ok(campaign_state_add(&s, T[i], y[i], &t, &err), &err);
     print_message("without compensation: sigma_ref %.4f; first alarm %zu\n",
                   s.regression.sigma_ref, t.first_alarm);
     /* no false alarm before the loss, but none within 3 passages of it either: a miss */
@@ -328,7 +323,7 @@ static void fits_at_once_are_recorded_as_in_turn(void **state)
     ttbi_error err;
     ttbi_campaign *c = NULL;
     ttbi_campaign_spec spec = spec_of(0);
-    check(ttbi_campaign_restore(path, &spec, &c, &err), &err);
+    assert_ok(ttbi_campaign_restore(path, &spec, &c, &err), &err);
     assert_int_equal(ttbi_campaign_fits_independent(c), 1);
     static ttbi_passage_result at_once[N_PASSAGES];
     fit_thread t[N_THREADS];
@@ -344,19 +339,19 @@ static void fits_at_once_are_recorded_as_in_turn(void **state)
     for (int i = SAVE_AFTER; i < N_PASSAGES; i++) {
         ttbi_passage p = passage_of(i);
         assert_int_equal(at_once[i].charted, 0);
-        check(ttbi_campaign_record(c, &p, &at_once[i], &err), &err);
+        assert_ok(ttbi_campaign_record(c, &p, &at_once[i], &err), &err);
         assert_memory_equal(&at_once[i], &warm[i], sizeof at_once[i]);
     }
     ttbi_campaign_free(c);
 
     /* in the reference period the second passage starts from the first's fit */
-    check(ttbi_campaign_create(&spec, &c, &err), &err);
+    assert_ok(ttbi_campaign_create(&spec, &c, &err), &err);
     assert_int_equal(ttbi_campaign_fits_independent(c), 0);
     ttbi_passage first = passage_of(0), second = passage_of(1);
     ttbi_passage_result r1 = {.size = sizeof r1}, r2 = {.size = sizeof r2};
-    check(ttbi_campaign_fit(c, &first, 0, &r1, &err), &err);
-    check(ttbi_campaign_fit(c, &second, 0, &r2, &err), &err);
-    check(ttbi_campaign_record(c, &first, &r1, &err), &err);
+    assert_ok(ttbi_campaign_fit(c, &first, 0, &r1, &err), &err);
+    assert_ok(ttbi_campaign_fit(c, &second, 0, &r2, &err), &err);
+    assert_ok(ttbi_campaign_record(c, &first, &r1, &err), &err);
     assert_memory_equal(&r1, &warm[0], sizeof r1);
     assert_int_equal(ttbi_campaign_record(c, &second, &r2, &err), TTBI_ERR_INPUT);
     assert_non_null(strstr(err.message, "passage 2 (synthetic): its fit started"));
@@ -379,7 +374,7 @@ static void three_starts_fit_the_same_values(void **state)
         ttbi_campaign *c = NULL;
         ttbi_campaign_spec spec = spec_of(mode == 0);
         spec.previous_start = mode == 1;
-        check(ttbi_campaign_restore(path, &spec, &c, &err), &err);
+        assert_ok(ttbi_campaign_restore(path, &spec, &c, &err), &err);
         for (int i = SAVE_AFTER; i < N_PASSAGES; i++) {
             ttbi_passage_result r;
             add(c, i, &r);
@@ -428,11 +423,11 @@ static void a_passage_with_fatigue_has_its_damage(void **state)
     ttbi_campaign_spec spec = spec_of(0);
     spec.case_yaml = yaml;
     spec.case_yaml_len = strlen(yaml);
-    check(ttbi_campaign_create(&spec, &c, &err), &err);
+    assert_ok(ttbi_campaign_create(&spec, &c, &err), &err);
     ttbi_passage in = {.size = sizeof in, .temperature_C = passages[0].temperature_C,
                        .record = &passages[0].record};
     ttbi_passage_result r = {.size = sizeof r};
-    check(ttbi_campaign_add_passage(c, &in, &r, &err), &err);
+    assert_ok(ttbi_campaign_add_passage(c, &in, &r, &err), &err);
     ttbi_campaign_free(c);
 
     char set[64];
@@ -440,26 +435,26 @@ static void a_passage_with_fatigue_has_its_damage(void **state)
     const char *sets[] = {set};
     ttbi_case *cs = NULL;
     ttbi_sim *sim = NULL;
-    check(ttbi_case_load_buffer(yaml, strlen(yaml), "fatigue", sets, 1, &cs, &err), &err);
-    check(ttbi_sim_create(cs, &sim, &err), &err);
+    assert_ok(ttbi_case_load_buffer(yaml, strlen(yaml), "fatigue", sets, 1, &cs, &err), &err);
+    assert_ok(ttbi_sim_create(cs, &sim, &err), &err);
     ttbi_stats st = {.size = sizeof st};
-    check(ttbi_sim_stats(sim, &st, &err), &err);
+    assert_ok(ttbi_sim_stats(sim, &st, &err), &err);
     stress_history h = {.capacity = (size_t)st.n_steps_planned + 2};
     h.x = malloc(h.capacity * sizeof *h.x);
     assert_non_null(h.x);
-    check(ttbi_sim_set_observer(sim, keep_stress, &h, &err), &err);
-    check(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
+    assert_ok(ttbi_sim_set_observer(sim, keep_stress, &h, &err), &err);
+    assert_ok(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
     ttbi_sim_free(sim);
     ttbi_case_free(cs);
     size_t n_cycles = 0;
-    check(ttbi_rainflow(h.x, h.n, 0, NULL, 0, &n_cycles, &err), &err);
+    assert_ok(ttbi_rainflow(h.x, h.n, 0, NULL, 0, &n_cycles, &err), &err);
     ttbi_cycle *cycles = malloc((n_cycles + 1) * sizeof *cycles);
     assert_non_null(cycles);
-    check(ttbi_rainflow(h.x, h.n, 0, cycles, n_cycles, &n_cycles, &err), &err);
+    assert_ok(ttbi_rainflow(h.x, h.n, 0, cycles, n_cycles, &n_cycles, &err), &err);
     ttbi_sn_curve curve;
-    check(ttbi_sn_curve_en1993(0.5, 1.0, 1.0, &curve, &err), &err);
+    assert_ok(ttbi_sn_curve_en1993(0.5, 1.0, 1.0, &curve, &err), &err);
     double expected = 0.0;
-    check(ttbi_miner_damage(&curve, cycles, n_cycles, &expected, &err), &err);
+    assert_ok(ttbi_miner_damage(&curve, cycles, n_cycles, &expected, &err), &err);
     free(cycles);
     free(h.x);
     print_message("damage of a passage at stiffness %.5f: %.6g (rainflow and Miner here: %.6g)\n",
@@ -503,17 +498,17 @@ static void a_passage_with_another_train(void **state)
     ttbi_error err;
     ttbi_case *cs = NULL;
     ttbi_sim *sim = NULL;
-    check(ttbi_case_load_buffer(yaml, strlen(yaml), "six", sets, 2, &cs, &err), &err);
-    check(ttbi_sim_create(cs, &sim, &err), &err);
+    assert_ok(ttbi_case_load_buffer(yaml, strlen(yaml), "six", sets, 2, &cs, &err), &err);
+    assert_ok(ttbi_sim_create(cs, &sim, &err), &err);
     ttbi_stats st = {.size = sizeof st};
-    check(ttbi_sim_stats(sim, &st, &err), &err);
+    assert_ok(ttbi_sim_stats(sim, &st, &err), &err);
     collector col = {.p = &p, .capacity = (size_t)st.n_steps_planned + 2};
     p.t_s = malloc(col.capacity * sizeof *p.t_s);
     p.values = malloc(col.capacity * N_COLUMNS * sizeof *p.values);
     assert_non_null(p.t_s);
     assert_non_null(p.values);
-    check(ttbi_sim_set_observer(sim, keep, &col, &err), &err);
-    check(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
+    assert_ok(ttbi_sim_set_observer(sim, keep, &col, &err), &err);
+    assert_ok(ttbi_sim_run(sim, NULL, NULL, 0, NULL, NULL, &err), &err);
     ttbi_sim_free(sim);
     ttbi_case_free(cs);
     p.record = (ttbi_record){.n_columns = N_COLUMNS, .n_samples = p.n_samples,
@@ -522,11 +517,11 @@ static void a_passage_with_another_train(void **state)
                                                                        1.2e5, 1.2e5};
     ttbi_campaign *c = NULL;
     ttbi_campaign_spec spec = spec_of(0);
-    check(ttbi_campaign_create(&spec, &c, &err), &err);
+    assert_ok(ttbi_campaign_create(&spec, &c, &err), &err);
     ttbi_passage in = {.size = sizeof in, .temperature_C = 10.0, .n_axles = 6, .axle_x_m = x_m,
                        .axle_load_N = load_N, .speed_m_s = 22.0, .record = &p.record};
     ttbi_passage_result r = {.size = sizeof r};
-    check(ttbi_campaign_add_passage(c, &in, &r, &err), &err);
+    assert_ok(ttbi_campaign_add_passage(c, &in, &r, &err), &err);
     assert_close(r.fitted[0].value, 0.9, 1e-4, 0.0); /* a noiseless record */
     assert_close(r.measured_peak[0], r.fitted_peak[0], 1e-4, 0.0);
     /* an axle list the case loader refuses (not sorted) is reported, the campaign unchanged */
