@@ -722,6 +722,19 @@ static void bad_campaigns_and_a_failing_passage(void **state)
     write_text_file(path, text);
     snprintf(args, sizeof args, "%s -o %s/bad", path, scratch_dir());
     assert_int_equal(run_command(args), 2);
+    /* an id given twice: exit 2 at the line that repeats it (ids sorted, not compared in pairs) */
+    snprintf(path, sizeof path, "%s/twice.csv", scratch_dir());
+    write_text_file(path, "id,time,temperature_C,axles_file,speed_km_h,record_file\n"
+                          "a,0,5,,,r.csv\nb,1,5,,,r.csv\nc,2,5,,,r.csv\nb,3,5,,,r.csv\n"
+                          "a,4,5,,,r.csv\n");
+    snprintf(path, sizeof path, "%s/twice.yaml", scratch_dir());
+    snprintf(text, sizeof text, "case: %s/cases/monitoring/beam.yaml\nfit: [{key: "
+             "bridge.stiffness_factor}]\nreference_passages: 10\npassages: twice.csv\n", cwd);
+    write_text_file(path, text);
+    char err[4096];
+    snprintf(args, sizeof args, "passages %s -o %s/twice", path, scratch_dir());
+    assert_int_equal(cli_run(args, err, sizeof err), 2);
+    assert_non_null(strstr(err, "twice.csv:5:1: id b is given twice"));
     /* a passage whose record is missing: reported, the others go on, exit 1 */
     snprintf(path, sizeof path, "%s/some.csv", scratch_dir());
     snprintf(text, sizeof text, "id,time,temperature_C,axles_file,speed_km_h,record_file\n"

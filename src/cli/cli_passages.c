@@ -254,10 +254,10 @@ static int read_row(const char *path, size_t line_no, char *line, index_row *r)
     return index_speed(path, line_no, col[4], f[4], r);
 }
 
-static int read_index(campaign_file *c)
+/* The rows of the index at path into c->rows (*capacity of them allocated). */
+static int read_rows(campaign_file *c, const char *path, size_t *capacity)
 {
-    char path[1600], line[4 * PASSAGES_FIELD_MAX];
-    passages_relative(c, c->index_path, path, sizeof path);
+    char line[4 * PASSAGES_FIELD_MAX];
     FILE *f = fopen(path, "r");
     if (f == NULL) {
         fprintf(stderr, "%s: cannot open the passages index %s: %s\n", c->path, path,
@@ -278,21 +278,61 @@ static int read_index(campaign_file *c)
             code = located(path, line_no, 1, "more than %d passages", MAX_PASSAGES);
             break;
         }
-        index_row *rows = realloc(c->rows, (c->n_rows + 1) * sizeof *rows);
-        if (rows == NULL) {
-            code = EXIT_RUN_FAILED;
-            break;
+        if (c->n_rows == *capacity) {
+            size_t more = 2 * *capacity + 64;
+            index_row *rows = realloc(c->rows, more * sizeof *rows);
+            if (rows == NULL) {
+                fprintf(stderr, "ttbi: out of memory for the index's %zu passages\n", more);
+                code = EXIT_RUN_FAILED;
+                break;
+            }
+            c->rows = rows;
+            *capacity = more;
         }
-        c->rows = rows;
         code = read_row(path, line_no, line, &c->rows[c->n_rows]);
-        for (size_t i = 0; code == 0 && i < c->n_rows; i++)
-            if (!strcmp(c->rows[i].id, c->rows[c->n_rows].id))
-                code = located(path, line_no, 1, "id %s is given twice", c->rows[i].id);
+        c->rows[c->n_rows].line = line_no;
         if (code == 0) c->n_rows++;
     }
     fclose(f);
     if (code == 0 && !header) code = located(path, 1, 1, "expected the header " INDEX_HEADER);
     return code;
+}
+
+/* Rows in the order of their ids, then of their lines. */
+static int by_id(const void *a, const void *b)
+{
+    const index_row *x = *(const index_row *const *)a, *y = *(const index_row *const *)b;
+    int order = strcmp(x->id, y->id);
+    return order ? order : (x->line > y->line) - (x->line < y->line);
+}
+
+/* Every id once: the second row of an id given twice is bad input at its line. */
+static int check_unique_ids(const campaign_file *c, const char *path)
+{
+    if (c->n_rows < 2) return EXIT_OK;
+    const index_row **sorted = malloc(c->n_rows * sizeof *sorted);
+    if (sorted == NULL) {
+        fprintf(stderr, "ttbi: out of memory for the index's %zu ids\n", c->n_rows);
+        return EXIT_RUN_FAILED;
+    }
+    for (size_t i = 0; i < c->n_rows; i++) sorted[i] = &c->rows[i];
+    qsort(sorted, c->n_rows, sizeof *sorted, by_id);
+    const index_row *twice = NULL; /* the earliest line that repeats an id */
+    for (size_t i = 1; i < c->n_rows; i++)
+        if (!strcmp(sorted[i]->id, sorted[i - 1]->id) && (!twice || sorted[i]->line < twice->line))
+            twice = sorted[i];
+    int code = twice ? located(path, twice->line, 1, "id %s is given twice", twice->id) : EXIT_OK;
+    free(sorted);
+    return code;
+}
+
+static int read_index(campaign_file *c)
+{
+    char path[1600];
+    size_t capacity = 0;
+    passages_relative(c, c->index_path, path, sizeof path);
+    int code = read_rows(c, path, &capacity);
+    return code == EXIT_OK ? check_unique_ids(c, path) : code;
 }
 
 /* The campaign made once before the output directory is touched: its errors (keys, bounds, a

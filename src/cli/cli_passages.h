@@ -24,6 +24,7 @@ typedef struct {
     double time, temperature_C, speed_km_h; /* speed_km_h: NaN when speed_file names one */
     char speed_file[PASSAGES_FIELD_MAX];    /* the speed_km_h field naming a profile, or "" */
     char consist[PASSAGES_FIELD_MAX];       /* the axles_file field holding a consist, or "" */
+    size_t line;                            /* of the index file, for messages */
 } index_row;
 
 /* The campaign file, its index and the command's options. */

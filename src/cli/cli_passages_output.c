@@ -86,17 +86,43 @@ static void write_row(FILE *f, const campaign_file *c, const index_row *r, doubl
     fputc('\n', f);
 }
 
-/* Whether passage id has its row in DIR/passages.csv already (a resumed campaign). */
-static int already_done(const char *csv, const char *id)
+static int cmp_text(const void *a, const void *b)
+{
+    return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+/* The ids of DIR/passages.csv's rows (a resumed campaign's passages done), sorted, into
+ * *ids (malloc'd, each a malloc'd string) and *n: 0, or −1 when it cannot be read whole. */
+static int ids_done(const char *csv, char ***ids, size_t *n)
 {
     FILE *f = fopen(csv, "r");
     char line[8192];
-    int found = 0;
-    size_t len = strlen(id);
+    size_t capacity = 0;
+    *ids = NULL;
+    *n = 0;
     if (f == NULL) return 0;
-    while (!found && fgets(line, sizeof line, f)) found = !strncmp(line, id, len) && line[len] == ',';
+    for (int header = 1; fgets(line, sizeof line, f); header = 0) {
+        if (header) continue;
+        line[strcspn(line, ",\r\n")] = '\0';
+        if (*n == capacity) {
+            capacity = 2 * capacity + 256;
+            char **more = realloc(*ids, capacity * sizeof *more);
+            if (more == NULL) break;
+            *ids = more;
+        }
+        if (*n < capacity && ((*ids)[*n] = strdup(line)) != NULL) (*n)++;
+        else break;
+    }
+    int ok = feof(f);
     fclose(f);
-    return found;
+    if (*n > 1) qsort(*ids, *n, sizeof **ids, cmp_text);
+    return ok ? 0 : -1;
+}
+
+static void free_ids(char **ids, size_t n)
+{
+    for (size_t i = 0; i < n; i++) free(ids[i]);
+    free(ids);
 }
 
 int passages_open(const campaign_file *c, const char *dir, passages_output *o, size_t **todo,
@@ -127,8 +153,19 @@ int passages_open(const campaign_file *c, const char *dir, passages_output *o, s
         fprintf(stderr, "ttbi: out of memory for the campaign's %zu passages\n", c->n_rows);
         return EXIT_RUN_FAILED;
     }
-    for (size_t i = 0; i < c->n_rows; i++)
-        if (!resumed || !already_done(o->csv_path, c->rows[i].id)) (*todo)[(*n_todo)++] = i;
+    char **done = NULL;
+    size_t n_done = 0;
+    if (resumed && ids_done(o->csv_path, &done, &n_done) != 0) {
+        free_ids(done, n_done);
+        fprintf(stderr, "ttbi: cannot read the passages done in %s\n", o->csv_path);
+        return EXIT_RUN_FAILED;
+    }
+    for (size_t i = 0; i < c->n_rows; i++) {
+        const char *id = c->rows[i].id;
+        if (n_done == 0 || !bsearch(&id, done, n_done, sizeof *done, cmp_text))
+            (*todo)[(*n_todo)++] = i;
+    }
+    free_ids(done, n_done);
     o->csv = fopen(o->csv_path, resumed ? "a" : "w");
     if (o->csv == NULL) {
         fprintf(stderr, "ttbi: cannot write %s: %s\n", o->csv_path, strerror(errno));
