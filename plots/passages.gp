@@ -9,12 +9,12 @@ f = dir."/passages.csv"
 set multiplot layout 3,1 title sprintf("Monitoring campaign: %s", key) noenhanced
 set xlabel "time"
 set ylabel key noenhanced
-plot f using (column("time")):($0 < nref ? column(key) : NaN) with points pt 7 lc rgb "#7f7f7f" title "reference period", \
-     '' using (column("time")):($0 >= nref ? column(key) : NaN) with points pt 7 lc rgb "#1f77b4" title "charted", \
+plot f using (column("time")):(valid(lawcol) ? NaN : column(key)) with points pt 7 lc rgb "#7f7f7f" title "reference period", \
+     '' using (column("time")):(valid(lawcol) ? column(key) : NaN) with points pt 7 lc rgb "#1f77b4" title "charted", \
      '' using (column("time")):(column("alarm") > 0 ? column(key) : NaN) with points pt 6 ps 2 lc rgb "#d62728" title "alarm"
 set xlabel "temperature (°C)"
-plot f using (column("temperature_C")):($0 < nref ? column(key) : NaN) with points pt 7 lc rgb "#7f7f7f" title "reference period", \
-     '' using (column("temperature_C")):($0 >= nref ? column(key) : NaN) with points pt 7 lc rgb "#1f77b4" title "charted", \
+plot f using (column("temperature_C")):(valid(lawcol) ? NaN : column(key)) with points pt 7 lc rgb "#7f7f7f" title "reference period", \
+     '' using (column("temperature_C")):(valid(lawcol) ? column(key) : NaN) with points pt 7 lc rgb "#1f77b4" title "charted", \
      '' using (column("temperature_C")):(column(key."_law")) with points pt 1 lc rgb "#2ca02c" title "law ŷ(T) (charted passages)"
 set xlabel "time"
 set ylabel "EWMA w of z"

@@ -690,6 +690,16 @@ static void mpi_ranks_and_a_resumed_campaign(void **state)
     assert_int_equal(cli_read_file(path, rows, sizeof rows), 0);
     assert_non_null(strstr(rows, "\n040,156,"));
     assert_non_null(strstr(strstr(rows, "\n040,"), ",failed,"));
+    /* the alarm at passage 045, the campaign's 44th recorded one: trend.yaml names 045 */
+    snprintf(path, sizeof path, "%s/failing-j1/trend.yaml", scratch_dir());
+    assert_int_equal(cli_read_file(path, rows, sizeof rows), 0);
+    assert_non_null(strstr(rows, "\nfirst_alarm: 44\nfirst_alarm_id: \"045\"\n"));
+    /* its figure, the failed passage a gap (passages.gp tells the reference period by KEY_law) */
+    char err[4096], dir[1024];
+    snprintf(dir, sizeof dir, "%s/failing-j1", scratch_dir());
+    snprintf(args, sizeof args, "plot %s", dir);
+    assert_int_equal(cli_run(args, err, sizeof err), 0);
+    assert_true(cli_file_exists(dir, "fig_passages.png"));
     const char *const others[] = {"failing-j3", "failing-mpi"};
     for (int w = 0; w < 2; w++) {
         assert_same_files("failing-j1", others[w], "passages.csv", 1);

@@ -368,26 +368,21 @@ static int run_campaign(const campaign_file *c, const char *dir)
 
 int cli_plot_passages(const char *dir)
 {
-    char path[1200], header[8192], line[256], vars[400];
-    long n_ref = 0;
-    snprintf(path, sizeof path, "%s/trend.yaml", dir);
-    FILE *f = fopen(path, "r");
-    while (f != NULL && fgets(line, sizeof line, f))
-        if (sscanf(line, "reference_passages: %ld", &n_ref) == 1) break;
-    if (f != NULL) fclose(f);
+    char path[1200], header[8192], vars[400];
     snprintf(path, sizeof path, "%s/passages.csv", dir);
-    f = fopen(path, "r");
+    FILE *f = fopen(path, "r");
     char *fields[16];
     size_t columns[16];
     int ok = f != NULL && fgets(header, sizeof header, f) != NULL;
     if (f != NULL) fclose(f);
     header[strcspn(header, "\r\n")] = '\0';
     /* the first key's column follows the ten of every campaign (write_header) */
-    if (!ok || split(header, fields, columns, 16) < 11 || strchr(fields[10], '\'') != NULL) {
+    if (!ok || split(header, fields, columns, 16) < 13 || strchr(fields[10], '\'') != NULL) {
         fprintf(stderr, "ttbi: %s is not a passages.csv of ttbi passages\n", path);
         return EXIT_BAD_INPUT;
     }
-    snprintf(vars, sizeof vars, "key='%.300s'; nref=%ld", fields[10], n_ref);
+    /* its KEY_law column, two after it (write_header), 1-based for gnuplot's valid() */
+    snprintf(vars, sizeof vars, "key='%.300s'; lawcol=13", fields[10]);
     int rc = cli_gnuplot(dir, "passages", vars);
     if (rc < 0) fprintf(stderr, "ttbi: gnuplot not found (install gnuplot-nox or set TTBI_GNUPLOT)\n");
     else if (rc > 0) fprintf(stderr, "ttbi: gnuplot failed on passages.gp\n");

@@ -205,7 +205,28 @@ int passages_commit(const campaign_file *c, passages_output *o, const index_row 
     return EXIT_OK;
 }
 
-static int write_trend(const campaign_file *c, ttbi_campaign *campaign, const char *dir)
+/* The id of the campaign's passage `index` (1-based among the passages recorded: the rows of
+ * passages.csv whose status is ok; a failed passage has a row but no index) into id; 0, or −1
+ * if there is none. */
+static int recorded_id(const char *csv, size_t index, char *id, size_t size)
+{
+    FILE *f = fopen(csv, "r");
+    char line[8192];
+    size_t n = 0;
+    int found = -1;
+    for (int header = 1; f != NULL && found != 0 && fgets(line, sizeof line, f); header = 0) {
+        char *status = strchr(line, ',');
+        for (int field = 1; status != NULL && field < 4; field++) status = strchr(status + 1, ',');
+        if (header || status == NULL || strncmp(status + 1, "ok,", 3) || ++n != index) continue;
+        snprintf(id, size, "%.*s", (int)(strchr(line, ',') - line), line);
+        found = 0;
+    }
+    if (f != NULL) fclose(f);
+    return found;
+}
+
+static int write_trend(const campaign_file *c, ttbi_campaign *campaign, const char *dir,
+                       const char *csv)
 {
     ttbi_error err = {0};
     safe_file f;
@@ -218,8 +239,9 @@ static int write_trend(const campaign_file *c, ttbi_campaign *campaign, const ch
     fprintf(f.file, "campaign: %s\npassages: %zu\nreference_passages: %ld\n", c->path,
             ttbi_campaign_passage_count(campaign), c->n_reference);
     fprintf(f.file, "first_alarm: %zu\n", first);
-    if (first > 0 && first <= c->n_rows)
-        fprintf(f.file, "first_alarm_id: \"%s\"\n", c->rows[first - 1].id);
+    char id[PASSAGES_FIELD_MAX];
+    if (first > 0 && recorded_id(csv, first, id, sizeof id) == 0)
+        fprintf(f.file, "first_alarm_id: \"%s\"\n", id);
     fprintf(f.file, "keys:\n");
     for (size_t k = 0; k < c->n_keys; k++) {
         ttbi_campaign_trend t = {.size = sizeof t};
@@ -247,7 +269,7 @@ int passages_close(const campaign_file *c, const char *dir, passages_output *o, 
 {
     if (o->csv != NULL && fclose(o->csv) != 0 && code == EXIT_OK) code = EXIT_RUN_FAILED;
     o->csv = NULL;
-    if (code == EXIT_OK && o->campaign != NULL) code = write_trend(c, o->campaign, dir);
+    if (code == EXIT_OK && o->campaign != NULL) code = write_trend(c, o->campaign, dir, o->csv_path);
     ttbi_campaign_free(o->campaign);
     o->campaign = NULL;
     return code == EXIT_OK && o->failed ? EXIT_RUN_FAILED : code;
