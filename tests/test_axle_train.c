@@ -188,16 +188,12 @@ static void test_yellow_river_axles_equal_moving_force_consist(void **state)
 /* The 25 m simply supported beam (cases/beam-moving-force.yaml) crossed by the given axles. */
 static char *beam_with_axles(const char *axles)
 {
-    char *base = read_text_file("cases/beam-moving-force.yaml");
-    char *train_at = strstr(base, "\ntrain:\n"), *solver_at = strstr(base, "\nsolver:\n");
-    assert_non_null(train_at);
-    assert_non_null(solver_at);
-    size_t size = strlen(base) + strlen(axles) + 256;
-    char *text = malloc(size);
-    assert_non_null(text);
-    snprintf(text, size, "%.*s\ntrain:\n  axles: %s\n  speed_m_s: 27.78\n  start_x_m: 0.0%s",
-             (int)(train_at - base), base, axles, solver_at);
-    free(base);
+    size_t size = strlen(axles) + 128;
+    char *train = malloc(size);
+    assert_non_null(train);
+    snprintf(train, size, "train:\n  axles: %s\n  speed_m_s: 27.78\n  start_x_m: 0.0", axles);
+    char *text = case_text_with_train("cases/beam-moving-force.yaml", train);
+    free(train);
     return text;
 }
 

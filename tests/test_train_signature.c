@@ -29,21 +29,13 @@ static const double load_N = 170.0e3;  /* every axle, 17 t */
 /* cases/short-span.yaml with its train block replaced by `train`. */
 static ttbi_case *short_span_with(const char *train)
 {
-    char *base = read_text_file("cases/short-span.yaml");
-    char *train_at = strstr(base, "\ntrain:\n"), *solver_at = strstr(base, "\nsolver:\n");
-    assert_non_null(train_at);
-    assert_non_null(solver_at);
-    size_t size = strlen(base) + strlen(train) + 16;
-    char *text = malloc(size);
-    assert_non_null(text);
-    snprintf(text, size, "%.*s\n%s%s", (int)(train_at - base), base, train, solver_at);
+    char *text = case_text_with_train("cases/short-span.yaml", train);
     ttbi_case *c = NULL;
     ttbi_error err;
     if (ttbi_case_load_buffer(text, strlen(text), "short-span-axles", NULL, 0, &c, &err) !=
         TTBI_OK)
         fail_msg("%s", err.message);
     free(text);
-    free(base);
     return c;
 }
 

@@ -1,6 +1,6 @@
 /*
- * text_file.c — a whole file read into memory, a text written to a file, and a named column of
- * a CSV line, for the tests (text_file.h).
+ * text_file.c — a whole file read into memory, a text written to a file, a case's text with
+ * another train, and a named column of a CSV line, for the tests (text_file.h).
  */
 #include "text_file.h"
 
@@ -52,4 +52,18 @@ double csv_column_value(const char *header, const char *line, const char *name)
     }
     if (hn == NULL || ln == NULL) fail_msg("no column %s", name);
     return strtod(ln, NULL);
+}
+
+char *case_text_with_train(const char *path, const char *train)
+{
+    char *base = read_text_file(path);
+    char *train_at = strstr(base, "\ntrain:\n"), *solver_at = strstr(base, "\nsolver:\n");
+    if (train_at == NULL || solver_at == NULL || solver_at < train_at)
+        fail_msg("%s: no train block before its solver block", path);
+    size_t size = strlen(base) + strlen(train) + 2;
+    char *text = malloc(size);
+    assert_non_null(text);
+    snprintf(text, size, "%.*s\n%s%s", (int)(train_at - base), base, train, solver_at);
+    free(base);
+    return text;
 }
